@@ -1,5 +1,6 @@
 # The framework every plugin and app links: types, interfaces, plugin loader,
 # scenario files, clocks, logging and small I/O helpers.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 file(GLOB_RECURSE GGTWIN_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc")
 add_library(ggtwin_core SHARED ${GGTWIN_CORE_SOURCES})
 add_library(ggtwin::core ALIAS ggtwin_core)
@@ -12,9 +13,11 @@ target_include_directories(ggtwin_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(ggtwin_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(ggtwin_core
   PUBLIC Eigen3::Eigen spdlog::spdlog
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_imgproc
+          ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(ggtwin_core PRIVATE
   GGTWIN_DEFAULT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   GGTWIN_PLUGIN_SUBDIR="${GGTWIN_PLUGIN_SUBDIR}"

@@ -1,0 +1,15 @@
+// Sub-commands of the ggtwin CLI. Each add_* registers its options on `app` and
+// stores a runner in `run`, called after parsing; runners return the exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace ggtwin::cli {
+
+using Runner = std::function<int()>;
+
+void add_plugins_command(CLI::App& app, Runner& run);
+void add_run_command(CLI::App& app, Runner& run);
+
+}  // namespace ggtwin::cli

@@ -1,0 +1,49 @@
+// ggtwin: GG-CNN closed-loop grasping in a Bullet digital twin. Exit codes: 0 success,
+// 2 bad input or configuration, 1 any other failure; errors are one line on stderr.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "ggtwin/error.h"
+#include "ggtwin/logging.h"
+#include "ggtwin/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ggtwin: GG-CNN grasp synthesis and closed-loop grasping in a physics digital twin"};
+  app.set_version_flag("--version", std::string("ggtwin ") + GGTWIN_VERSION_STRING);
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->capture_default_str();
+  app.require_subcommand(1);
+
+  ggtwin::cli::Runner run;
+  ggtwin::cli::add_plugins_command(app, run);
+  ggtwin::cli::add_run_command(app, run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return ggtwin::kExitBadInput;
+  }
+  try {
+    ggtwin::set_log_level(log_level);
+    return run ? run() : ggtwin::kExitBadInput;
+  } catch (const ggtwin::InputError& e) {
+    std::cerr << "ggtwin: error: " << e.what() << "\n";
+    return ggtwin::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "ggtwin: error: " << e.what() << "\n";
+    return ggtwin::kExitFailure;
+  } catch (...) {
+    std::cerr << "ggtwin: error: unknown failure\n";
+    return ggtwin::kExitFailure;
+  }
+}

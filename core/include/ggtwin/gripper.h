@@ -1,0 +1,25 @@
+// Role "gripper": a two-finger gripper (KG-2 and others).
+#pragma once
+
+#include "ggtwin/plugin.h"
+
+namespace ggtwin {
+
+struct GripperState {
+  double width_m = 0.0;         // opening between the fingertips
+  double max_width_m = 0.0;     // configured limit
+  bool in_contact = false;      // a finger touches something
+  double grip_force_n = 0.0;    // normal force on the fingers (0 where not measured)
+};
+
+class Gripper : public Plugin {
+ public:
+  ~Gripper() override;
+  [[nodiscard]] virtual GripperState state() const = 0;
+  // Opening velocity (positive opens), limited by the plugin.
+  virtual void command_velocity(double width_rate_mps) = 0;
+  // Drive toward an opening; closing stops at force_limit_n.
+  virtual void command_width(double width_m, double force_limit_n) = 0;
+};
+
+}  // namespace ggtwin

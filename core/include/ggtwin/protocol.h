@@ -1,0 +1,48 @@
+// An experiment protocol (smoke, static, dynamic, clutter, ...): drives a Rig and
+// writes its results. Protocols are looked up by the scenario's protocol.kind.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "ggtwin/params.h"
+#include "ggtwin/scenario.h"
+
+namespace ggtwin {
+
+class PluginRegistry;
+
+struct RunOptions {
+  std::filesystem::path out_dir;  // empty: results only printed
+  std::optional<std::uint64_t> seed;
+};
+
+struct RunContext {
+  const Scenario& scenario;
+  const PluginRegistry& registry;
+  const RunOptions& options;
+  std::uint64_t seed;
+  std::ostream& out;  // human-readable progress
+};
+
+class Protocol {
+ public:
+  virtual ~Protocol();
+  // Reads its parameters; unknown keys are refused after this returns.
+  virtual void configure(const Params& params) = 0;
+  // Runs; returns the process exit code (0 success).
+  virtual int run(RunContext& context) = 0;
+};
+
+using ProtocolFactory = std::function<std::unique_ptr<Protocol>()>;
+std::map<std::string, ProtocolFactory>& protocol_factories();
+// Runs a validated scenario. Throws ConfigError for an unknown protocol.
+int run_scenario(const Scenario& scenario, const PluginRegistry& registry,
+                 const RunOptions& options, std::ostream& out);
+
+}  // namespace ggtwin

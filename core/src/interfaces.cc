@@ -1,0 +1,28 @@
+// Key functions of the plugin interfaces: defining the destructors here puts each
+// interface's typeinfo in libggtwin_core only, so dynamic_cast works across plugins.
+#include "ggtwin/arm.h"
+#include "ggtwin/controller.h"
+#include "ggtwin/depth_camera.h"
+#include "ggtwin/grasp_detector.h"
+#include "ggtwin/gripper.h"
+#include "ggtwin/plugin.h"
+#include "ggtwin/world.h"
+
+namespace ggtwin {
+
+Plugin::~Plugin() = default;
+void Plugin::configure(const PluginContext& /*context*/) {}
+void Plugin::activate() {}
+void Plugin::deactivate() {}
+void Plugin::cleanup() {}
+
+DepthCamera::~DepthCamera() = default;
+void DepthCamera::set_mount_pose(const Eigen::Isometry3d& /*T_base_camera*/) {}
+Arm::~Arm() = default;
+Gripper::~Gripper() = default;
+GraspDetector::~GraspDetector() = default;
+Controller::~Controller() = default;
+void Controller::begin_attempt(std::uint64_t /*seed*/) {}
+World::~World() = default;
+
+}  // namespace ggtwin

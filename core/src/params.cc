@@ -1,0 +1,323 @@
+#include "ggtwin/params.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "ggtwin/error.h"
+#include "ggtwin/shared_data.h"
+
+namespace ggtwin {
+
+std::string SourceMark::str() const {
+  std::ostringstream s;
+  s << file;
+  if (line > 0) s << ':' << line << ':' << column;
+  return s.str();
+}
+
+void ParamNode::fail(const std::string& message) const {
+  std::string where = path.empty() ? "" : " (at " + path + ")";
+  throw ConfigError(mark.str() + ": " + message + where);
+}
+
+ParamNodePtr ParamNode::find(const std::string& key) const {
+  for (const auto& [k, v] : entries) {
+    if (k == key) return v;
+  }
+  return nullptr;
+}
+
+std::string ParamNode::kind_name() const {
+  switch (kind) {
+    case Kind::null: return "null";
+    case Kind::scalar: return "scalar";
+    case Kind::list: return "list";
+    case Kind::map: return "map";
+  }
+  return "?";
+}
+
+std::string ParamNode::as_string() const {
+  used = true;
+  if (kind != Kind::scalar) fail("expected a string, found a " + kind_name());
+  return scalar;
+}
+
+double ParamNode::as_double() const {
+  used = true;
+  if (kind != Kind::scalar) fail("expected a number, found a " + kind_name());
+  char* end = nullptr;
+  const double v = std::strtod(scalar.c_str(), &end);
+  if (scalar.empty() || end == nullptr || *end != '\0') fail("expected a number, found '" + scalar + "'");
+  return v;
+}
+
+std::int64_t ParamNode::as_int() const {
+  used = true;
+  if (kind != Kind::scalar) fail("expected an integer, found a " + kind_name());
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(scalar.c_str(), &end, 10);
+  if (scalar.empty() || end == nullptr || *end != '\0' || errno == ERANGE) {
+    fail("expected an integer, found '" + scalar + "'");
+  }
+  return v;
+}
+
+bool ParamNode::as_bool() const {
+  used = true;
+  if (kind == Kind::scalar) {
+    if (scalar == "true" || scalar == "True" || scalar == "yes" || scalar == "on") return true;
+    if (scalar == "false" || scalar == "False" || scalar == "no" || scalar == "off") return false;
+  }
+  fail("expected true or false, found " + (kind == Kind::scalar ? "'" + scalar + "'" : "a " + kind_name()));
+}
+
+std::vector<double> ParamNode::as_doubles() const {
+  used = true;
+  if (kind != Kind::list) fail("expected a list of numbers, found a " + kind_name());
+  std::vector<double> v;
+  v.reserve(items.size());
+  for (const auto& item : items) v.push_back(item->as_double());
+  return v;
+}
+
+void ParamNode::mark_used_recursive() const {
+  used = true;
+  for (const auto& i : items) i->mark_used_recursive();
+  for (const auto& [k, v] : entries) v->mark_used_recursive();
+}
+
+namespace {
+
+ParamNodePtr convert(const YAML::Node& y, const std::string& file, const std::string& path) {
+  auto n = std::make_shared<ParamNode>();
+  n->mark = SourceMark{file, y.Mark().line + 1, y.Mark().column + 1};
+  n->path = path;
+  switch (y.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      n->kind = ParamNode::Kind::null;
+      break;
+    case YAML::NodeType::Scalar:
+      n->kind = ParamNode::Kind::scalar;
+      n->scalar = y.Scalar();
+      break;
+    case YAML::NodeType::Sequence: {
+      n->kind = ParamNode::Kind::list;
+      int i = 0;
+      for (const auto& item : y) {
+        n->items.push_back(convert(item, file, path + "[" + std::to_string(i++) + "]"));
+      }
+      break;
+    }
+    case YAML::NodeType::Map:
+      n->kind = ParamNode::Kind::map;
+      for (const auto& kv : y) {
+        if (!kv.first.IsScalar()) {
+          ParamNode key_node;
+          key_node.mark = SourceMark{file, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+          key_node.path = path;
+          key_node.fail("map keys must be plain strings");
+        }
+        const std::string key = kv.first.Scalar();
+        if (n->find(key)) {
+          ParamNode key_node;
+          key_node.mark = SourceMark{file, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+          key_node.path = path.empty() ? key : path + "." + key;
+          key_node.fail("duplicate key '" + key + "'");
+        }
+        auto child = convert(kv.second, file, path.empty() ? key : path + "." + key);
+        // A null value's mark points past the key; report at the key instead.
+        if (child->kind == ParamNode::Kind::null) {
+          child->mark = SourceMark{file, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+        }
+        n->entries.emplace_back(key, std::move(child));
+      }
+      break;
+  }
+  return n;
+}
+
+}  // namespace
+
+ParamNodePtr parse_yaml_tree(const std::string& text, const std::string& file_label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    SourceMark m{file_label, e.mark.line + 1, e.mark.column + 1};
+    throw ConfigError(m.str() + ": YAML syntax error: " + e.msg);
+  }
+  return convert(root, file_label, "");
+}
+
+std::string expand_env(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, 2, "${") == 0) {
+      const std::size_t end = text.find('}', i + 2);
+      if (end == std::string::npos) throw InputError("unterminated ${ in '" + text + "'");
+      const std::string var = text.substr(i + 2, end - i - 2);
+      const char* value = std::getenv(var.c_str());
+      if (value != nullptr && *value != '\0') {
+        out += value;
+      } else if (var == "GGTWIN_SHARED_DATA") {
+        out += shared_data_dir().string();
+      } else {
+        throw InputError("environment variable '" + var + "' is not set (used in '" + text + "')");
+      }
+      i = end + 1;
+    } else {
+      out += text[i++];
+    }
+  }
+  return out;
+}
+
+Params::Params(ParamNodePtr map_node, std::filesystem::path base_dir)
+    : node_(std::move(map_node)), base_dir_(std::move(base_dir)) {
+  if (!node_) {
+    node_ = std::make_shared<ParamNode>();
+    node_->kind = ParamNode::Kind::map;
+  }
+  if (node_->kind == ParamNode::Kind::null) {
+    node_->kind = ParamNode::Kind::map;  // "camera:" with nothing below: no parameters
+  }
+  node_->used = true;
+  if (node_->kind != ParamNode::Kind::map) node_->fail("expected a map, found a " + node_->kind_name());
+}
+
+Params Params::empty(const std::string& label) {
+  auto n = std::make_shared<ParamNode>();
+  n->kind = ParamNode::Kind::map;
+  n->mark.file = label;
+  return Params(n, {});
+}
+
+Params Params::from_yaml(const std::string& yaml_text, const std::string& label,
+                         std::filesystem::path base_dir) {
+  return Params(parse_yaml_tree(yaml_text, label), std::move(base_dir));
+}
+
+bool Params::has(const std::string& key) const {
+  auto n = node_->find(key);
+  return n && n->kind != ParamNode::Kind::null;
+}
+
+ParamNodePtr Params::required(const std::string& key) const {
+  auto n = node_->find(key);
+  if (!n || n->kind == ParamNode::Kind::null) {
+    if (n) n->used = true;
+    fail(key, "missing required key '" + key + "'");
+  }
+  return n;
+}
+
+std::string Params::get_string(const std::string& key) const { return required(key)->as_string(); }
+std::string Params::get_string(const std::string& key, const std::string& fallback) const {
+  return has(key) ? get_string(key) : fallback;
+}
+double Params::get_double(const std::string& key) const { return required(key)->as_double(); }
+double Params::get_double(const std::string& key, double fallback) const {
+  return has(key) ? get_double(key) : fallback;
+}
+std::int64_t Params::get_int(const std::string& key) const { return required(key)->as_int(); }
+std::int64_t Params::get_int(const std::string& key, std::int64_t fallback) const {
+  return has(key) ? get_int(key) : fallback;
+}
+bool Params::get_bool(const std::string& key, bool fallback) const {
+  return has(key) ? required(key)->as_bool() : fallback;
+}
+std::vector<double> Params::get_doubles(const std::string& key) const {
+  return required(key)->as_doubles();
+}
+
+Eigen::VectorXd Params::get_vector(const std::string& key, int size) const {
+  auto n = required(key);
+  const std::vector<double> v = n->as_doubles();
+  if (static_cast<int>(v.size()) != size) {
+    n->fail("expected " + std::to_string(size) + " numbers, found " + std::to_string(v.size()));
+  }
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
+}
+
+std::optional<Eigen::VectorXd> Params::get_vector_opt(const std::string& key, int size) const {
+  if (!has(key)) return std::nullopt;
+  return get_vector(key, size);
+}
+
+std::filesystem::path Params::get_path(const std::string& key) const {
+  auto n = required(key);
+  std::filesystem::path p;
+  try {
+    p = expand_env(n->as_string());
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const InputError& e) {
+    n->fail(e.what());
+  }
+  if (p.is_relative() && !base_dir_.empty()) p = base_dir_ / p;
+  return p;
+}
+
+std::filesystem::path Params::get_path(const std::string& key,
+                                       const std::filesystem::path& fallback) const {
+  return has(key) ? get_path(key) : fallback;
+}
+
+Params Params::child(const std::string& key) const {
+  auto n = node_->find(key);
+  if (!n) {
+    auto empty_node = std::make_shared<ParamNode>();
+    empty_node->kind = ParamNode::Kind::map;
+    empty_node->mark = node_->mark;
+    empty_node->path = node_->path.empty() ? key : node_->path + "." + key;
+    return Params(empty_node, base_dir_);
+  }
+  return Params(n, base_dir_);
+}
+
+std::vector<std::string> Params::keys() const {
+  std::vector<std::string> k;
+  for (const auto& [key, v] : node_->entries) k.push_back(key);
+  return k;
+}
+
+namespace {
+const ParamNode* first_unused(const ParamNode& n) {
+  for (const auto& [k, v] : n.entries) {
+    if (!v->used) return v.get();
+    if (const ParamNode* u = first_unused(*v)) return u;
+  }
+  for (const auto& i : n.items) {
+    if (i->kind == ParamNode::Kind::map) {
+      if (const ParamNode* u = first_unused(*i)) return u;
+    }
+  }
+  return nullptr;
+}
+}  // namespace
+
+void Params::require_all_used() const {
+  if (const ParamNode* u = first_unused(*node_)) {
+    const std::size_t dot = u->path.rfind('.');
+    const std::string key = dot == std::string::npos ? u->path : u->path.substr(dot + 1);
+    u->fail("unknown key '" + key + "'");
+  }
+}
+
+void Params::fail(const std::string& key, const std::string& message) const {
+  ParamNode where;
+  auto n = node_->find(key);
+  where.mark = n ? n->mark : node_->mark;
+  where.path = n ? n->path : (node_->path.empty() ? key : node_->path + "." + key);
+  where.fail(message);
+}
+
+const SourceMark& Params::mark() const { return node_->mark; }
+const std::string& Params::path() const { return node_->path; }
+
+}  // namespace ggtwin

@@ -1,0 +1,1 @@
+ggtwin_add_plugin(file_camera SOURCES file_camera.cc)

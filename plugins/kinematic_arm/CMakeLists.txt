@@ -1,0 +1,1 @@
+ggtwin_add_plugin(kinematic_arm SOURCES kinematic_arm.cc)

@@ -1,0 +1,1 @@
+ggtwin_add_plugin(kinematic_gripper SOURCES kinematic_gripper.cc)

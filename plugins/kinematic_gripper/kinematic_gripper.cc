@@ -1,0 +1,69 @@
+// Gripper "kinematic_gripper": an ideal two-finger opening that moves at a limited
+// rate toward its command on every world step. It senses no contact (no physics).
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "ggtwin/error.h"
+#include "ggtwin/gripper.h"
+#include "ggtwin/world.h"
+
+namespace {
+
+class KinematicGripper final : public ggtwin::Gripper {
+ public:
+  void configure(const ggtwin::PluginContext& ctx) override {
+    if (ctx.world == nullptr) {
+      throw ggtwin::ConfigError(ctx.params.mark().str() + ": kinematic_gripper needs a world role (at " +
+                                ctx.role + ")");
+    }
+    max_width_m_ = ctx.params.get_double("max_width_m", 0.07);  // paper: limited to ~70 mm
+    max_rate_mps_ = ctx.params.get_double("max_rate_mps", 0.1);
+    width_m_ = ctx.params.get_double("start_width_m", max_width_m_);
+    if (!(max_width_m_ > 0.0)) ctx.params.fail("max_width_m", "must be positive");
+    if (!(max_rate_mps_ > 0.0)) ctx.params.fail("max_rate_mps", "must be positive");
+    if (width_m_ < 0.0 || width_m_ > max_width_m_) ctx.params.fail("start_width_m", "must be in [0, max_width_m]");
+    target_m_ = width_m_;
+    world_ = ctx.world;
+    participant_ = world_->add_participant("kinematic_gripper", [this](double dt) { integrate(dt); });
+  }
+  void cleanup() override {
+    if (world_ != nullptr) world_->remove_participant(participant_);
+    world_ = nullptr;
+  }
+
+  [[nodiscard]] ggtwin::GripperState state() const override {
+    std::lock_guard lock(mutex_);
+    return {width_m_, max_width_m_, false, 0.0};
+  }
+  void command_velocity(double rate_mps) override {
+    std::lock_guard lock(mutex_);
+    velocity_mode_ = true;
+    rate_mps_ = std::clamp(rate_mps, -max_rate_mps_, max_rate_mps_);
+  }
+  void command_width(double width_m, double /*force_limit_n*/) override {
+    std::lock_guard lock(mutex_);
+    velocity_mode_ = false;
+    target_m_ = std::clamp(width_m, 0.0, max_width_m_);
+  }
+
+ private:
+  void integrate(double dt_s) {
+    std::lock_guard lock(mutex_);
+    double rate = rate_mps_;
+    if (!velocity_mode_) rate = std::clamp((target_m_ - width_m_) / dt_s, -max_rate_mps_, max_rate_mps_);
+    width_m_ = std::clamp(width_m_ + rate * dt_s, 0.0, max_width_m_);
+  }
+
+  mutable std::mutex mutex_;
+  double max_width_m_ = 0.07, max_rate_mps_ = 0.1;
+  double width_m_ = 0.07, target_m_ = 0.07, rate_mps_ = 0.0;
+  bool velocity_mode_ = false;
+  ggtwin::World* world_ = nullptr;
+  int participant_ = 0;
+};
+
+}  // namespace
+
+GGTWIN_REGISTER_PLUGIN(KinematicGripper, "kinematic_gripper", "gripper",
+                       "ideal rate-limited two-finger opening, stepped by the world (no contact sensing)")

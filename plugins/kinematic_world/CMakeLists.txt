@@ -1,0 +1,1 @@
+ggtwin_add_plugin(kinematic_world SOURCES kinematic_world.cc)

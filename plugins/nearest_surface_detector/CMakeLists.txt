@@ -1,0 +1,1 @@
+ggtwin_add_plugin(nearest_surface_detector SOURCES nearest_surface_detector.cc)

@@ -1,0 +1,1 @@
+ggtwin_add_plugin(open_loop SOURCES open_loop_controller.cc)
