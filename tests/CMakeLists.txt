@@ -17,7 +17,22 @@ function(ggtwin_add_test_suite name dir)
     PROPERTIES ENVIRONMENT "GGTWIN_PLUGIN_PATH=;OMP_NUM_THREADS=2")
 endfunction()
 
+add_subdirectory(core)
 ggtwin_add_test_suite(ggtwin_core_tests core ggtwin::core)
+target_compile_definitions(ggtwin_core_tests PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
+target_link_libraries(ggtwin_core_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(ggtwin_core_tests ${GGTWIN_TEST_PLUGIN_TARGETS} ggtwin)
+get_property(ggtwin_plugin_targets GLOBAL PROPERTY GGTWIN_PLUGIN_TARGETS)
+add_dependencies(ggtwin_core_tests ${ggtwin_plugin_targets})
+
+# Out-of-tree plugin: install this build into a scratch prefix, build tests/out_of_tree_plugin
+# against it with find_package(ggtwin), and load the result with the installed ggtwin.
+add_test(NAME out_of_tree_plugin_builds_and_loads
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin/run_test.sh"
+                 "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin"
+                 "${CMAKE_BINARY_DIR}/tests/out_of_tree")
+set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES TIMEOUT 300)
 if(TARGET ggcnn_net)
   ggtwin_add_test_suite(ggcnn_tests ggcnn ggcnn_net)
+  ggtwin_add_test_suite(ggcnn_io_tests ggcnn_io ggcnn_net)
 endif()

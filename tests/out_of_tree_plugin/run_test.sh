@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the ggtwin build in $1 into a scratch prefix, builds the plugin in $2 against
+# that prefix only, and checks that the installed ggtwin lists it and its own plugins.
+set -euo pipefail
+build_dir=$1 src_dir=$2 work=$3
+rm -rf "$work"
+prefix="$work/prefix"
+cmake --install "$build_dir" --prefix "$prefix" > "$work.install.log" 2>&1 || { cat "$work.install.log"; exit 1; }
+cmake -S "$src_dir" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$work/build"
+test -f "$work/build/plugins/libggtwin_plugin_out_of_tree_gripper.so"
+# The installed executable must find the installed plugins (beside it) and, through
+# GGTWIN_PLUGIN_PATH, the new one; LD_LIBRARY_PATH stays empty on purpose (RPATH).
+list=$(env -u LD_LIBRARY_PATH GGTWIN_PLUGIN_PATH="$work/build/plugins" "$prefix/bin/ggtwin" plugins --json)
+echo "$list"
+grep -q '"name": "out_of_tree_gripper"' <<<"$list"
+grep -q '"path": "'"$prefix"'/lib/ggtwin/plugins/libggtwin_plugin_kinematic_arm.so"' <<<"$list"
+echo "out-of-tree plugin built against $prefix and loaded"
