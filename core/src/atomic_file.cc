@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <stdexcept>
 
@@ -9,8 +10,11 @@ namespace ggtwin {
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write) {
-  const std::filesystem::path tmp =
-      path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  // pid + a process-wide counter: unique across processes and across threads.
+  static std::atomic<unsigned long> counter{0};
+  const std::filesystem::path tmp = path.string() + ".tmp." +
+                                    std::to_string(static_cast<long>(::getpid())) + "." +
+                                    std::to_string(counter.fetch_add(1));
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

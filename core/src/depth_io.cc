@@ -1,9 +1,8 @@
 #include "ggtwin/depth_io.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgcodecs.hpp>
 
 #include "ggtwin/error.h"
 #include "ggtwin/npy.h"
@@ -24,18 +23,14 @@ void invalidate_non_positive(DepthImage& img) {
 }
 
 DepthImage from_npy(const std::filesystem::path& path) {
-  NpyArray a;
-  try {
-    a = read_npy(path);
-  } catch (const NpyError& e) {
-    throw InputError(e.what());
-  }
+  NpyArray a = read_npy(path);  // NpyError is an InputError
   const auto& s = a.shape;
   const bool ok = (s.size() == 2) || (s.size() == 3 && s[2] == 1);
   if (!ok) {
     std::string shape;
     for (auto d : s) shape += (shape.empty() ? "" : "x") + std::to_string(d);
-    throw InputError(path.string() + ": depth .npy must be HxW or HxWx1, found shape (" + shape + ")");
+    throw InputError(path.string() + ": depth .npy must be HxW or HxWx1, found shape (" + shape +
+                     ")");
   }
   DepthImage img;
   img.height = static_cast<int>(s[0]);
@@ -58,17 +53,25 @@ DepthImage from_opencv(const std::filesystem::path& path, const DepthReadOptions
   }
   cv::Mat metres;
   switch (m.depth()) {
-    case CV_32F: metres = m; break;
-    case CV_64F: m.convertTo(metres, CV_32F); break;
-    case CV_16U: m.convertTo(metres, CV_32F, options.png_depth_scale_m); break;
+    case CV_32F:
+      metres = m;
+      break;
+    case CV_64F:
+      m.convertTo(metres, CV_32F);
+      break;
+    case CV_16U:
+      m.convertTo(metres, CV_32F, options.png_depth_scale_m);
+      break;
     default:
-      throw InputError(path.string() +
-                       ": depth image must be float32 metres or 16-bit depth units, found 8-bit or other");
+      throw InputError(
+          path.string() +
+          ": depth image must be float32 metres or 16-bit depth units, found 8-bit or other");
   }
   DepthImage img(metres.cols, metres.rows);
   for (int r = 0; r < metres.rows; ++r) {
     const float* row = metres.ptr<float>(r);
-    std::copy(row, row + metres.cols, img.depth_m.begin() + static_cast<std::ptrdiff_t>(r) * metres.cols);
+    std::copy(row, row + metres.cols,
+              img.depth_m.begin() + static_cast<std::ptrdiff_t>(r) * metres.cols);
   }
   return img;
 }
@@ -77,7 +80,8 @@ DepthImage from_opencv(const std::filesystem::path& path, const DepthReadOptions
 
 DepthImage read_depth_image(const std::filesystem::path& path, const DepthReadOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": depth file not found");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path.string() + ": depth file not found");
   if (!(options.png_depth_scale_m > 0.0)) throw InputError("depth scale must be positive");
   const std::string ext = lower_extension(path);
   DepthImage img;

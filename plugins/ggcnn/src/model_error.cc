@@ -1,0 +1,7 @@
+#include "ggcnn/model_error.h"
+
+namespace ggcnn {
+
+ModelError::~ModelError() = default;
+
+}  // namespace ggcnn
