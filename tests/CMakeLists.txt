@@ -32,7 +32,24 @@ add_test(NAME out_of_tree_plugin_builds_and_loads
                  "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin"
                  "${CMAKE_BINARY_DIR}/tests/out_of_tree")
 set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES TIMEOUT 300)
+# Simulation: world/objects/lift test, and robot (URDF, arm, gripper, FCL) suites.
+ggtwin_add_test_suite(sim_world_tests sim_world ggtwin::sim)
+ggtwin_add_test_suite(sim_robot_tests sim_robot ggtwin::sim)
+foreach(suite sim_world_tests sim_robot_tests)
+  if(TARGET ${suite})
+    target_include_directories(${suite} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
+    target_compile_definitions(${suite} PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}"
+                                                GGTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(${suite} PRIVATE nlohmann_json::nlohmann_json)
+    add_dependencies(${suite} ggtwin ${ggtwin_plugin_targets})
+  endif()
+endforeach()
+
 if(TARGET ggcnn_net)
   ggtwin_add_test_suite(ggcnn_tests ggcnn ggcnn_net)
   ggtwin_add_test_suite(ggcnn_io_tests ggcnn_io ggcnn_net)
+  ggtwin_add_test_suite(ggcnn_detect_tests ggcnn_detect ggtwin::core nlohmann_json::nlohmann_json)
+  target_include_directories(ggcnn_detect_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
+  target_compile_definitions(ggcnn_detect_tests PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
+  add_dependencies(ggcnn_detect_tests ggtwin ggtwin_plugin_ggcnn)
 endif()

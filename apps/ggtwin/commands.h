@@ -11,5 +11,7 @@ using Runner = std::function<int()>;
 
 void add_plugins_command(CLI::App& app, Runner& run);
 void add_run_command(CLI::App& app, Runner& run);
+void add_detect_command(CLI::App& app, Runner& run);
+void add_bench_command(CLI::App& app, Runner& run);
 
 }  // namespace ggtwin::cli

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   ggtwin::cli::Runner run;
   ggtwin::cli::add_plugins_command(app, run);
   ggtwin::cli::add_run_command(app, run);
+  ggtwin::cli::add_detect_command(app, run);
+  ggtwin::cli::add_bench_command(app, run);
 
   try {
     app.parse(argc, argv);
@@ -30,7 +32,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << "ggtwin: error: " << e.what() << " (see --help)\n";
     return ggtwin::kExitBadInput;
   }
   try {

@@ -9,7 +9,9 @@
 namespace ggtwin::cli {
 
 void add_plugins_command(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("plugins", "List the plugins found (GGTWIN_PLUGIN_PATH, beside the executable, build and install trees)");
+  auto* cmd = app.add_subcommand("plugins",
+                                 "List the plugins found (GGTWIN_PLUGIN_PATH, beside the "
+                                 "executable, build and install trees)");
   auto json = std::make_shared<bool>(false);
   auto problems = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print a JSON array of {name, kind, abi, path, description}");

@@ -59,3 +59,17 @@ CameraIntrinsics load_intrinsics_json(const std::filesystem::path& path) {
 }
 
 }  // namespace ggtwin
+
+namespace ggtwin {
+CameraIntrinsics sr300_intrinsics(int width, int height) {
+  CameraIntrinsics K;
+  const double sx = width / 640.0, sy = height / 480.0;
+  K.fx = 472.950256347656 * sx;
+  K.fy = 472.950256347656 * sy;
+  K.cx = (310.209411621094 + 0.5) * sx - 0.5;
+  K.cy = (245.262771606445 + 0.5) * sy - 0.5;
+  K.width = width;
+  K.height = height;
+  return K;
+}
+}  // namespace ggtwin

@@ -49,8 +49,11 @@ CycleReport ControlLoop::cycle() {
   arm.command_twist(r.command.v_base_tool);
   Gripper& gripper = rig_.gripper();
   switch (r.command.gripper) {
-    case GripperCommandKind::none: break;
-    case GripperCommandKind::velocity: gripper.command_velocity(r.command.gripper_value); break;
+    case GripperCommandKind::none:
+      break;
+    case GripperCommandKind::velocity:
+      gripper.command_velocity(r.command.gripper_value);
+      break;
     case GripperCommandKind::width:
       gripper.command_width(r.command.gripper_value, r.command.gripper_force_limit_n);
       break;

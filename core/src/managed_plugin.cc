@@ -6,9 +6,12 @@ namespace ggtwin {
 namespace {
 const char* state_name(LifecycleState s) {
   switch (s) {
-    case LifecycleState::unconfigured: return "unconfigured";
-    case LifecycleState::inactive: return "inactive";
-    case LifecycleState::active: return "active";
+    case LifecycleState::unconfigured:
+      return "unconfigured";
+    case LifecycleState::inactive:
+      return "inactive";
+    case LifecycleState::active:
+      return "active";
   }
   return "?";
 }

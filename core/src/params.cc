@@ -31,10 +31,14 @@ ParamNodePtr ParamNode::find(const std::string& key) const {
 
 std::string ParamNode::kind_name() const {
   switch (kind) {
-    case Kind::null: return "null";
-    case Kind::scalar: return "scalar";
-    case Kind::list: return "list";
-    case Kind::map: return "map";
+    case Kind::null:
+      return "null";
+    case Kind::scalar:
+      return "scalar";
+    case Kind::list:
+      return "list";
+    case Kind::map:
+      return "map";
   }
   return "?";
 }
@@ -50,7 +54,8 @@ double ParamNode::as_double() const {
   if (kind != Kind::scalar) fail("expected a number, found a " + kind_name());
   char* end = nullptr;
   const double v = std::strtod(scalar.c_str(), &end);
-  if (scalar.empty() || end == nullptr || *end != '\0') fail("expected a number, found '" + scalar + "'");
+  if (scalar.empty() || end == nullptr || *end != '\0')
+    fail("expected a number, found '" + scalar + "'");
   return v;
 }
 
@@ -72,7 +77,8 @@ bool ParamNode::as_bool() const {
     if (scalar == "true" || scalar == "True" || scalar == "yes" || scalar == "on") return true;
     if (scalar == "false" || scalar == "False" || scalar == "no" || scalar == "off") return false;
   }
-  fail("expected true or false, found " + (kind == Kind::scalar ? "'" + scalar + "'" : "a " + kind_name()));
+  fail("expected true or false, found " +
+       (kind == Kind::scalar ? "'" + scalar + "'" : "a " + kind_name()));
 }
 
 std::vector<double> ParamNode::as_doubles() const {
@@ -187,7 +193,8 @@ Params::Params(ParamNodePtr map_node, std::filesystem::path base_dir)
     node_->kind = ParamNode::Kind::map;  // "camera:" with nothing below: no parameters
   }
   node_->used = true;
-  if (node_->kind != ParamNode::Kind::map) node_->fail("expected a map, found a " + node_->kind_name());
+  if (node_->kind != ParamNode::Kind::map)
+    node_->fail("expected a map, found a " + node_->kind_name());
 }
 
 Params Params::empty(const std::string& label) {

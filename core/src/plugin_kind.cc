@@ -4,12 +4,18 @@ namespace ggtwin {
 
 const char* to_string(PluginKind kind) {
   switch (kind) {
-    case PluginKind::camera: return "camera";
-    case PluginKind::arm: return "arm";
-    case PluginKind::gripper: return "gripper";
-    case PluginKind::detector: return "detector";
-    case PluginKind::controller: return "controller";
-    case PluginKind::world: return "world";
+    case PluginKind::camera:
+      return "camera";
+    case PluginKind::arm:
+      return "arm";
+    case PluginKind::gripper:
+      return "gripper";
+    case PluginKind::detector:
+      return "detector";
+    case PluginKind::controller:
+      return "controller";
+    case PluginKind::world:
+      return "world";
   }
   return "unknown";
 }

@@ -18,7 +18,8 @@ namespace ggtwin {
 // Owns one dlopen handle; closed when the last LoadedPlugin and instance are gone.
 class PluginLibrary {
  public:
-  PluginLibrary(void* handle, std::filesystem::path path) : handle_(handle), path_(std::move(path)) {}
+  PluginLibrary(void* handle, std::filesystem::path path)
+      : handle_(handle), path_(std::move(path)) {}
   PluginLibrary(const PluginLibrary&) = delete;
   PluginLibrary& operator=(const PluginLibrary&) = delete;
   ~PluginLibrary() {
@@ -57,7 +58,8 @@ void check_handshake(const ggtwin_plugin_info* info, const std::string& where) {
                       std::string(info->cxx_abi != nullptr ? info->cxx_abi : "?") +
                       "', this ggtwin uses '" + kCxxAbiTag + "'");
   }
-  if (info->name == nullptr || *info->name == '\0') throw PluginError(where + ": plugin has no name");
+  if (info->name == nullptr || *info->name == '\0')
+    throw PluginError(where + ": plugin has no name");
   if (info->create == nullptr || info->destroy == nullptr) {
     throw PluginError(where + ": plugin info lacks create/destroy functions");
   }
@@ -67,12 +69,18 @@ void check_handshake(const ggtwin_plugin_info* info, const std::string& where) {
 
 bool implements_kind(const Plugin& instance, PluginKind kind) {
   switch (kind) {
-    case PluginKind::camera: return dynamic_cast<const DepthCamera*>(&instance) != nullptr;
-    case PluginKind::arm: return dynamic_cast<const Arm*>(&instance) != nullptr;
-    case PluginKind::gripper: return dynamic_cast<const Gripper*>(&instance) != nullptr;
-    case PluginKind::detector: return dynamic_cast<const GraspDetector*>(&instance) != nullptr;
-    case PluginKind::controller: return dynamic_cast<const Controller*>(&instance) != nullptr;
-    case PluginKind::world: return dynamic_cast<const World*>(&instance) != nullptr;
+    case PluginKind::camera:
+      return dynamic_cast<const DepthCamera*>(&instance) != nullptr;
+    case PluginKind::arm:
+      return dynamic_cast<const Arm*>(&instance) != nullptr;
+    case PluginKind::gripper:
+      return dynamic_cast<const Gripper*>(&instance) != nullptr;
+    case PluginKind::detector:
+      return dynamic_cast<const GraspDetector*>(&instance) != nullptr;
+    case PluginKind::controller:
+      return dynamic_cast<const Controller*>(&instance) != nullptr;
+    case PluginKind::world:
+      return dynamic_cast<const World*>(&instance) != nullptr;
   }
   return false;
 }
@@ -86,7 +94,8 @@ std::shared_ptr<Plugin> LoadedPlugin::create() const {
   void* raw = info_->create(error.data(), error.size());
   const std::string where = "plugin '" + descriptor_.name + "' (" + descriptor_.path.string() + ")";
   if (raw == nullptr) {
-    throw PluginError(where + ": factory failed: " + (error[0] != '\0' ? error.data() : "no reason given"));
+    throw PluginError(where +
+                      ": factory failed: " + (error[0] != '\0' ? error.data() : "no reason given"));
   }
   // The deleter holds the library, so it is never unloaded while this object lives.
   std::shared_ptr<PluginLibrary> keep = library_;

@@ -39,7 +39,8 @@ std::vector<std::filesystem::path> plugin_search_path() {
     std::size_t start = 0;
     while (start <= s.size()) {
       const std::size_t colon = s.find(':', start);
-      const std::string part = s.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+      const std::string part =
+          s.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
       if (!part.empty()) add_unique(dirs, part);
       if (colon == std::string::npos) break;
       start = colon + 1;

@@ -18,8 +18,8 @@ int run_scenario(const Scenario& scenario, const PluginRegistry& registry,
   if (it == factories.end()) {
     std::string known;
     for (const auto& [name, f] : factories) known += (known.empty() ? "" : ", ") + name;
-    scenario.protocol_params.fail("kind", "unknown protocol '" + scenario.protocol +
-                                              "' (known: " + known + ")");
+    scenario.protocol_params.fail(
+        "kind", "unknown protocol '" + scenario.protocol + "' (known: " + known + ")");
   }
   std::unique_ptr<Protocol> protocol = it->second();
   protocol->configure(scenario.protocol_params);
@@ -28,7 +28,8 @@ int run_scenario(const Scenario& scenario, const PluginRegistry& registry,
   if (!options.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options.out_dir, ec);
-    if (ec) throw InputError(options.out_dir.string() + ": cannot create output folder: " + ec.message());
+    if (ec)
+      throw InputError(options.out_dir.string() + ": cannot create output folder: " + ec.message());
   }
   return protocol->run(ctx);
 }

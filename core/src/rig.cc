@@ -11,8 +11,8 @@ Rig::Rig(const Scenario& scenario, const PluginRegistry& registry, std::uint64_t
   check_plugins_available(scenario, registry);
   World* world = nullptr;
   // World first: the sim plugins register with it when they are configured.
-  const PluginKind order[] = {PluginKind::world,    PluginKind::camera,   PluginKind::arm,
-                              PluginKind::gripper,  PluginKind::detector, PluginKind::controller};
+  const PluginKind order[] = {PluginKind::world,   PluginKind::camera,   PluginKind::arm,
+                              PluginKind::gripper, PluginKind::detector, PluginKind::controller};
   for (PluginKind kind : order) {
     const RoleBinding* b = scenario.role(kind);
     if (b == nullptr) continue;

@@ -9,8 +9,8 @@
 namespace ggtwin {
 namespace {
 
-const char* const kTopLevelKeys[] = {"name", "description", "seed", "protocol", "camera", "arm",
-                                     "gripper", "detector", "controller", "world"};
+const char* const kTopLevelKeys[] = {"name", "description", "seed",     "protocol",   "camera",
+                                     "arm",  "gripper",     "detector", "controller", "world"};
 
 std::string join_names(const std::vector<std::string>& names) {
   std::string s;

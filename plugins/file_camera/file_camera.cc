@@ -30,17 +30,22 @@ class FileCamera final : public ggtwin::DepthCamera {
       intrinsics_.cy = p.get_double("cy");
     }
     std::error_code ec;
-    if (!std::filesystem::is_directory(folder_, ec)) p.fail("folder", "not a folder: " + folder_.string());
+    if (!std::filesystem::is_directory(folder_, ec))
+      p.fail("folder", "not a folder: " + folder_.string());
     for (const auto& e : std::filesystem::directory_iterator(folder_, ec)) {
       const std::string name = e.path().filename().string();
       const std::string ext = e.path().extension().string();
       const bool depth_type = ext == ".tiff" || ext == ".tif" || ext == ".png" || ext == ".npy";
-      const bool matches = suffix.empty() || (name.size() >= suffix.size() &&
-                                              name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0);
+      const bool matches =
+          suffix.empty() || (name.size() >= suffix.size() &&
+                             name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0);
       if (e.is_regular_file() && depth_type && matches) files_.push_back(e.path());
     }
     std::sort(files_.begin(), files_.end());
-    if (files_.empty()) p.fail("folder", "no depth images (" + (suffix.empty() ? std::string(".tiff/.png/.npy") : suffix) + ") in " + folder_.string());
+    if (files_.empty())
+      p.fail("folder", "no depth images (" +
+                           (suffix.empty() ? std::string(".tiff/.png/.npy") : suffix) + ") in " +
+                           folder_.string());
     // Size comes from the first image; every later one must match it.
     const ggtwin::DepthImage first = ggtwin::read_depth_image(files_.front(), read_options_);
     if (intrinsics_.width == 0) {
@@ -49,8 +54,9 @@ class FileCamera final : public ggtwin::DepthCamera {
     }
     if (first.width != intrinsics_.width || first.height != intrinsics_.height) {
       p.fail("intrinsics", "intrinsics are " + std::to_string(intrinsics_.width) + "x" +
-                               std::to_string(intrinsics_.height) + " but " + files_.front().string() +
-                               " is " + std::to_string(first.width) + "x" + std::to_string(first.height));
+                               std::to_string(intrinsics_.height) + " but " +
+                               files_.front().string() + " is " + std::to_string(first.width) +
+                               "x" + std::to_string(first.height));
     }
     if (!intrinsics_.valid()) p.fail("fx", "intrinsics need positive fx and fy");
     clock_ = ctx.clock;
@@ -77,7 +83,8 @@ class FileCamera final : public ggtwin::DepthCamera {
     ggtwin::DepthFrame f;
     f.image = load(next_index_);
     if (f.image.width != intrinsics_.width || f.image.height != intrinsics_.height) {
-      throw ggtwin::InputError(files_[next_index_].string() + ": image size differs from the first image");
+      throw ggtwin::InputError(files_[next_index_].string() +
+                               ": image size differs from the first image");
     }
     f.intrinsics = intrinsics_;
     f.stamp_s = now;
@@ -116,5 +123,6 @@ class FileCamera final : public ggtwin::DepthCamera {
 
 }  // namespace
 
-GGTWIN_REGISTER_PLUGIN(FileCamera, "file_camera", "camera",
-                       "plays back depth images (TIFF m, PNG mm, NPY m) from a folder at a fixed rate")
+GGTWIN_REGISTER_PLUGIN(
+    FileCamera, "file_camera", "camera",
+    "plays back depth images (TIFF m, PNG mm, NPY m) from a folder at a fixed rate")

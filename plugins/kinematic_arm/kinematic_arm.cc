@@ -31,11 +31,13 @@ class KinematicArm final : public ggtwin::Arm {
   void configure(const ggtwin::PluginContext& ctx) override {
     if (ctx.world == nullptr) {
       throw ggtwin::ConfigError(ctx.params.mark().str() +
-                                ": kinematic_arm needs a world role to step it (at " + ctx.role + ")");
+                                ": kinematic_arm needs a world role to step it (at " + ctx.role +
+                                ")");
     }
     const auto& p = ctx.params;
     // Tool frame: z points down along the approach, x is the closing direction.
-    const Eigen::Vector3d start_xyz = p.get_vector_opt("start_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0, 0.4));
+    const Eigen::Vector3d start_xyz =
+        p.get_vector_opt("start_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0, 0.4));
     const Eigen::Vector3d start_rpy =
         p.get_vector_opt("start_rpy_rad", 3).value_or(Eigen::Vector3d(M_PI, 0.0, 0.0));
     T_base_tool_ = pose_from(start_xyz, start_rpy);
@@ -43,8 +45,8 @@ class KinematicArm final : public ggtwin::Arm {
     // towards the gripper.
     const Eigen::Vector3d cam_xyz =
         p.get_vector_opt("camera_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.02, -0.08));
-    const Eigen::Vector3d cam_rpy =
-        p.get_vector_opt("camera_rpy_rad", 3).value_or(Eigen::Vector3d(-14.0 * M_PI / 180.0, 0.0, 0.0));
+    const Eigen::Vector3d cam_rpy = p.get_vector_opt("camera_rpy_rad", 3)
+                                        .value_or(Eigen::Vector3d(-14.0 * M_PI / 180.0, 0.0, 0.0));
     T_tool_camera_ = pose_from(cam_xyz, cam_rpy);
     max_linear_mps_ = p.get_double("max_linear_mps", 0.25);
     max_angular_radps_ = p.get_double("max_angular_radps", 1.5);
@@ -63,7 +65,9 @@ class KinematicArm final : public ggtwin::Arm {
     std::lock_guard lock(mutex_);
     return T_base_tool_;
   }
-  [[nodiscard]] Eigen::Isometry3d T_base_camera() const override { return T_base_tool() * T_tool_camera_; }
+  [[nodiscard]] Eigen::Isometry3d T_base_camera() const override {
+    return T_base_tool() * T_tool_camera_;
+  }
   void command_twist(const ggtwin::Twist& v) override {
     std::lock_guard lock(mutex_);
     command_.linear_mps = clip_norm(v.linear_mps, max_linear_mps_);
@@ -81,7 +85,8 @@ class KinematicArm final : public ggtwin::Arm {
     const double angle = command_.angular_radps.norm() * dt_s;
     if (angle > 0.0) {
       const Eigen::AngleAxisd step(angle, command_.angular_radps.normalized());
-      T_base_tool_.linear() = (step * Eigen::Quaterniond(T_base_tool_.linear())).normalized().toRotationMatrix();
+      T_base_tool_.linear() =
+          (step * Eigen::Quaterniond(T_base_tool_.linear())).normalized().toRotationMatrix();
     }
   }
 
@@ -97,5 +102,6 @@ class KinematicArm final : public ggtwin::Arm {
 
 }  // namespace
 
-GGTWIN_REGISTER_PLUGIN(KinematicArm, "kinematic_arm", "arm",
-                       "ideal Cartesian-velocity end effector with a wrist camera, stepped by the world")
+GGTWIN_REGISTER_PLUGIN(
+    KinematicArm, "kinematic_arm", "arm",
+    "ideal Cartesian-velocity end effector with a wrist camera, stepped by the world")

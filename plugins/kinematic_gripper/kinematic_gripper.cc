@@ -14,18 +14,20 @@ class KinematicGripper final : public ggtwin::Gripper {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     if (ctx.world == nullptr) {
-      throw ggtwin::ConfigError(ctx.params.mark().str() + ": kinematic_gripper needs a world role (at " +
-                                ctx.role + ")");
+      throw ggtwin::ConfigError(ctx.params.mark().str() +
+                                ": kinematic_gripper needs a world role (at " + ctx.role + ")");
     }
     max_width_m_ = ctx.params.get_double("max_width_m", 0.07);  // paper: limited to ~70 mm
     max_rate_mps_ = ctx.params.get_double("max_rate_mps", 0.1);
     width_m_ = ctx.params.get_double("start_width_m", max_width_m_);
     if (!(max_width_m_ > 0.0)) ctx.params.fail("max_width_m", "must be positive");
     if (!(max_rate_mps_ > 0.0)) ctx.params.fail("max_rate_mps", "must be positive");
-    if (width_m_ < 0.0 || width_m_ > max_width_m_) ctx.params.fail("start_width_m", "must be in [0, max_width_m]");
+    if (width_m_ < 0.0 || width_m_ > max_width_m_)
+      ctx.params.fail("start_width_m", "must be in [0, max_width_m]");
     target_m_ = width_m_;
     world_ = ctx.world;
-    participant_ = world_->add_participant("kinematic_gripper", [this](double dt) { integrate(dt); });
+    participant_ =
+        world_->add_participant("kinematic_gripper", [this](double dt) { integrate(dt); });
   }
   void cleanup() override {
     if (world_ != nullptr) world_->remove_participant(participant_);
@@ -51,7 +53,8 @@ class KinematicGripper final : public ggtwin::Gripper {
   void integrate(double dt_s) {
     std::lock_guard lock(mutex_);
     double rate = rate_mps_;
-    if (!velocity_mode_) rate = std::clamp((target_m_ - width_m_) / dt_s, -max_rate_mps_, max_rate_mps_);
+    if (!velocity_mode_)
+      rate = std::clamp((target_m_ - width_m_) / dt_s, -max_rate_mps_, max_rate_mps_);
     width_m_ = std::clamp(width_m_ + rate * dt_s, 0.0, max_width_m_);
   }
 
@@ -65,5 +68,6 @@ class KinematicGripper final : public ggtwin::Gripper {
 
 }  // namespace
 
-GGTWIN_REGISTER_PLUGIN(KinematicGripper, "kinematic_gripper", "gripper",
-                       "ideal rate-limited two-finger opening, stepped by the world (no contact sensing)")
+GGTWIN_REGISTER_PLUGIN(
+    KinematicGripper, "kinematic_gripper", "gripper",
+    "ideal rate-limited two-finger opening, stepped by the world (no contact sensing)")

@@ -29,7 +29,8 @@ class NearestSurfaceDetector final : public ggtwin::GraspDetector {
     for (float d : img.depth_m) {
       if (ggtwin::DepthImage::valid(d)) z_min = std::min(z_min, d);
     }
-    if (!std::isfinite(z_min)) throw ggtwin::InputError("nearest_surface_detector: no valid depth pixel");
+    if (!std::isfinite(z_min))
+      throw ggtwin::InputError("nearest_surface_detector: no valid depth pixel");
     // First and second moments of the top surface, in pixels.
     double n = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0, sz = 0;
     for (int r = 0; r < img.height; ++r) {
@@ -50,7 +51,8 @@ class NearestSurfaceDetector final : public ggtwin::GraspDetector {
     cov << suu / n - mu * mu, suv / n - mu * mv, suv / n - mu * mv, svv / n - mv * mv;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
     const Eigen::Vector2d minor = eig.eigenvectors().col(0);  // ascending eigenvalues
-    const double lmin = std::max(eig.eigenvalues()(0), 0.0), lmax = std::max(eig.eigenvalues()(1), 1e-12);
+    const double lmin = std::max(eig.eigenvalues()(0), 0.0),
+                 lmax = std::max(eig.eigenvalues()(1), 1e-12);
 
     ggtwin::ImageGrasp g;
     g.u_px = mu;
@@ -62,7 +64,8 @@ class NearestSurfaceDetector final : public ggtwin::GraspDetector {
 
     ggtwin::Detection det;
     det.image_grasps.push_back(g);
-    det.world_grasps.push_back(ggtwin::image_to_world(g, depth_m, frame.intrinsics, frame.T_base_camera));
+    det.world_grasps.push_back(
+        ggtwin::image_to_world(g, depth_m, frame.intrinsics, frame.T_base_camera));
     det.depth_m.push_back(depth_m);
     return det;
   }

@@ -16,12 +16,18 @@ enum class Phase { wait_for_grasp, pregrasp, descend, close, lift, done };
 
 const char* phase_name(Phase p) {
   switch (p) {
-    case Phase::wait_for_grasp: return "wait_for_grasp";
-    case Phase::pregrasp: return "pregrasp";
-    case Phase::descend: return "descend";
-    case Phase::close: return "close";
-    case Phase::lift: return "lift";
-    case Phase::done: return "done";
+    case Phase::wait_for_grasp:
+      return "wait_for_grasp";
+    case Phase::pregrasp:
+      return "pregrasp";
+    case Phase::descend:
+      return "descend";
+    case Phase::close:
+      return "close";
+    case Phase::lift:
+      return "lift";
+    case Phase::done:
+      return "done";
   }
   return "?";
 }
@@ -65,7 +71,8 @@ class OpenLoopController final : public ggtwin::Controller {
         cmd = servo(obs, goal);
         cmd.gripper = ggtwin::GripperCommandKind::width;
         cmd.gripper_value = std::clamp(target_.width_m, 0.0, obs.gripper.max_width_m);
-        if ((goal - p).norm() < tolerance_m_ && std::abs(yaw_error(obs)) < 0.02) phase_ = Phase::descend;
+        if ((goal - p).norm() < tolerance_m_ && std::abs(yaw_error(obs)) < 0.02)
+          phase_ = Phase::descend;
         break;
       }
       case Phase::descend:
@@ -108,7 +115,8 @@ class OpenLoopController final : public ggtwin::Controller {
     const double n = v.norm();
     if (n > max_linear_mps_) v *= max_linear_mps_ / n;
     cmd.v_base_tool.linear_mps = v;
-    cmd.v_base_tool.angular_radps.z() = std::clamp(gain_ * yaw_error(obs), -max_yaw_radps_, max_yaw_radps_);
+    cmd.v_base_tool.angular_radps.z() =
+        std::clamp(gain_ * yaw_error(obs), -max_yaw_radps_, max_yaw_radps_);
     return cmd;
   }
 

@@ -33,7 +33,8 @@ TEST(CliRun, BrokenYamlExitsTwoWithOneLineNamingTheFile) {
 TEST(CliRun, MissingScenarioFileExitsTwo) {
   const auto r = test::run_ggtwin("run /nonexistent/x.yaml");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("/nonexistent/x.yaml: scenario file not found"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/x.yaml: scenario file not found"), std::string::npos)
+      << r.output;
 }
 
 TEST(CliRun, UnknownPluginExitsTwoNamingLineAndColumn) {
@@ -42,7 +43,9 @@ TEST(CliRun, UnknownPluginExitsTwoNamingLineAndColumn) {
   std::ofstream(file) << "protocol: {kind: smoke}\ncamera:\n  plugin: no_such_camera\n";
   const auto r = test::run_ggtwin("run " + file.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find(file.string() + ":3:11: no plugin named 'no_such_camera'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(file.string() + ":3:11: no plugin named 'no_such_camera'"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(CliPlugins, JsonListsEveryRoleWithNameKindAbiPath) {
@@ -52,7 +55,8 @@ TEST(CliPlugins, JsonListsEveryRoleWithNameKindAbiPath) {
   ASSERT_TRUE(j.is_array());
   std::set<std::string> kinds;
   for (const auto& p : j) {
-    for (const char* key : {"name", "kind", "abi", "path"}) EXPECT_TRUE(p.contains(key)) << p.dump();
+    for (const char* key : {"name", "kind", "abi", "path"})
+      EXPECT_TRUE(p.contains(key)) << p.dump();
     EXPECT_TRUE(std::filesystem::exists(p["path"].get<std::string>()));
     kinds.insert(p["kind"].get<std::string>());
   }

@@ -50,7 +50,8 @@ TEST(ImageToWorld, CounterClockwiseImageAngleMapsThroughADownwardCamera) {
   // Looking down (rotated pi about x): image u -> base +x, image v -> base -y.
   // An image angle of +30 deg (counter-clockwise as seen) points to (+u, -v), which
   // is (+x, +y) in the base frame: +30 deg about base z.
-  const WorldGrasp w = image_to_world({200, 300, 30 * std::numbers::pi / 180, 20, 1}, 0.4, sr300(), looking_down(0.4));
+  const WorldGrasp w = image_to_world({200, 300, 30 * std::numbers::pi / 180, 20, 1}, 0.4, sr300(),
+                                      looking_down(0.4));
   EXPECT_NEAR(w.angle_rad, 30 * std::numbers::pi / 180, 1e-9);
   EXPECT_NEAR(w.position_m.z(), 0.0, 1e-9);  // on the table
 }
@@ -58,7 +59,9 @@ TEST(ImageToWorld, CounterClockwiseImageAngleMapsThroughADownwardCamera) {
 TEST(GraspRoundTrip, ImageToWorldToImageIsIdentityForTiltedCamera) {
   const CameraIntrinsics K = sr300();
   Eigen::Isometry3d T = looking_down(0.45);
-  T.linear() = T.linear() * Eigen::AngleAxisd(14.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+  T.linear() = T.linear() *
+               Eigen::AngleAxisd(14.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitX())
+                   .toRotationMatrix() *
                Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (double angle : {-1.5, -0.7, 0.0, 0.2, 1.1, 1.5}) {
     const ImageGrasp g{123.4, 321.0, angle, 37.5, 0.7};

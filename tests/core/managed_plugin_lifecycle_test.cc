@@ -1,10 +1,9 @@
-#include "ggtwin/managed_plugin.h"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
+#include "ggtwin/managed_plugin.h"
 #include "ggtwin/plugin_loader.h"
 #include "test_paths.h"
 

@@ -82,7 +82,8 @@ TEST(PluginLoader, FactoryThatThrowsBecomesPluginErrorWithItsMessage) {
     (void)p.create();
     FAIL() << "create() should have thrown";
   } catch (const PluginError& e) {
-    EXPECT_NE(std::string(e.what()).find("factory failed: USB device /dev/kinova0 not present"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("factory failed: USB device /dev/kinova0 not present"),
+              std::string::npos)
         << e.what();
   }
 }

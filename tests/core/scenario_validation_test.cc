@@ -53,7 +53,8 @@ TEST(ScenarioFile, UnknownTopLevelKeyIsRefusedWithItsPosition) {
 
 TEST(ScenarioFile, WrongTypeNamesTheKeyPath) {
   const std::string e = config_error("seed: [1, 2]\nprotocol: {kind: smoke}\n");
-  EXPECT_NE(e.find("scn.yaml:1:7: expected an integer, found a list (at seed)"), std::string::npos) << e;
+  EXPECT_NE(e.find("scn.yaml:1:7: expected an integer, found a list (at seed)"), std::string::npos)
+      << e;
 }
 
 TEST(ScenarioFile, MissingProtocolIsRefused) {
@@ -61,8 +62,9 @@ TEST(ScenarioFile, MissingProtocolIsRefused) {
 }
 
 TEST(ScenarioFile, DuplicateKeyIsRefused) {
-  EXPECT_NE(config_error("protocol: {kind: smoke}\nseed: 1\nseed: 2\n").find("duplicate key 'seed'"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error("protocol: {kind: smoke}\nseed: 1\nseed: 2\n").find("duplicate key 'seed'"),
+      std::string::npos);
 }
 
 TEST(ScenarioFile, RoleWithoutPluginKeyIsRefused) {
@@ -75,7 +77,8 @@ TEST(ScenarioFile, MissingFileIsAnInputError) {
 }
 
 TEST(ScenarioPlugins, UnknownPluginNamesTheAlternatives) {
-  const Scenario s = parse_scenario("protocol: {kind: smoke}\ncamera:\n  plugin: sr301\n", "scn.yaml");
+  const Scenario s =
+      parse_scenario("protocol: {kind: smoke}\ncamera:\n  plugin: sr301\n", "scn.yaml");
   const PluginRegistry r = PluginRegistry::discover({GGTWIN_TEST_PLUGIN_DIR});
   try {
     check_plugins_available(s, r);
@@ -88,19 +91,22 @@ TEST(ScenarioPlugins, UnknownPluginNamesTheAlternatives) {
 }
 
 TEST(ScenarioPlugins, PluginOfAnotherKindIsRefused) {
-  const Scenario s = parse_scenario("protocol: {kind: smoke}\narm: test_constant_camera\n", "scn.yaml");
+  const Scenario s =
+      parse_scenario("protocol: {kind: smoke}\narm: test_constant_camera\n", "scn.yaml");
   const PluginRegistry r = PluginRegistry::discover({GGTWIN_TEST_PLUGIN_DIR});
   try {
     check_plugins_available(s, r);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("is a camera plugin, not a arm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is a camera plugin, not a arm"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(ScenarioPlugins, UnknownPluginParameterIsRefusedAtConfigure) {
-  const Scenario s = parse_scenario("protocol: {kind: smoke}\ncamera:\n  plugin: test_constant_camera\n  depht_m: 2\n",
-                                    "scn.yaml");
+  const Scenario s = parse_scenario(
+      "protocol: {kind: smoke}\ncamera:\n  plugin: test_constant_camera\n  depht_m: 2\n",
+      "scn.yaml");
   const LoadedPlugin p = load_plugin_library(test::test_plugin("good_camera"));
   ManagedPlugin m(p.create(), PluginKind::camera, "test_constant_camera");
   PluginContext ctx;
@@ -115,7 +121,8 @@ TEST(ScenarioPlugins, UnknownPluginParameterIsRefusedAtConfigure) {
 }
 
 TEST(Params, TypedReadsConvertAndReportBadValues) {
-  const Params p = Params::from_yaml("a: 1.5\nb: 7\nc: true\nv: [1, 2, 3]\ns: hello\nbad: abc\n", "p.yaml");
+  const Params p =
+      Params::from_yaml("a: 1.5\nb: 7\nc: true\nv: [1, 2, 3]\ns: hello\nbad: abc\n", "p.yaml");
   EXPECT_DOUBLE_EQ(p.get_double("a"), 1.5);
   EXPECT_EQ(p.get_int("b"), 7);
   EXPECT_TRUE(p.get_bool("c", false));
@@ -136,13 +143,15 @@ TEST(Params, RelativePathsResolveFromTheScenarioFolder) {
 
 TEST(Params, EnvironmentVariablesExpandAndUnsetOnesAreErrors) {
   setenv("GGTWIN_TEST_VAR", "/tmp/zz", 1);
-  const Params p = Params::from_yaml("f: ${GGTWIN_TEST_VAR}/a\ng: ${GGTWIN_SURELY_UNSET_VAR}/b\n", "p.yaml");
+  const Params p =
+      Params::from_yaml("f: ${GGTWIN_TEST_VAR}/a\ng: ${GGTWIN_SURELY_UNSET_VAR}/b\n", "p.yaml");
   EXPECT_EQ(p.get_path("f"), std::filesystem::path("/tmp/zz/a"));
   try {
     (void)p.get_path("g");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("p.yaml:2:4: environment variable 'GGTWIN_SURELY_UNSET_VAR' is not set"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "p.yaml:2:4: environment variable 'GGTWIN_SURELY_UNSET_VAR' is not set"),
               std::string::npos)
         << e.what();
   }

@@ -34,7 +34,8 @@ gripper: {plugin: kinematic_gripper}
 detector: nearest_surface_detector
 controller: open_loop
 )";
-  const auto r = test::run_ggtwin("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  const auto r =
+      test::run_ggtwin("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(dir / "out" / "summary.json");
   const auto s = nlohmann::json::parse(in);

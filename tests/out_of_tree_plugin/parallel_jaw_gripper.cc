@@ -10,9 +10,13 @@ class ParallelJawGripper final : public ggtwin::Gripper {
     max_width_m_ = ctx.params.get_double("max_width_m", 0.085);
     width_m_ = max_width_m_;
   }
-  [[nodiscard]] ggtwin::GripperState state() const override { return {width_m_, max_width_m_, false, 0.0}; }
+  [[nodiscard]] ggtwin::GripperState state() const override {
+    return {width_m_, max_width_m_, false, 0.0};
+  }
   void command_velocity(double) override {}
-  void command_width(double width_m, double) override { width_m_ = std::clamp(width_m, 0.0, max_width_m_); }
+  void command_width(double width_m, double) override {
+    width_m_ = std::clamp(width_m, 0.0, max_width_m_);
+  }
 
  private:
   double max_width_m_ = 0.085, width_m_ = 0.085;

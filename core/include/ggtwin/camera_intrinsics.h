@@ -27,3 +27,10 @@ struct CameraIntrinsics {
 CameraIntrinsics load_intrinsics_json(const std::filesystem::path& path);
 
 }  // namespace ggtwin
+
+namespace ggtwin {
+// The SR300 depth stream at 640x480 (one unit's factory calibration, quoted in
+// librealsense issue #10838): fx = fy = 472.95, cx = 310.21, cy = 245.26, scaled to
+// another image size when asked. Used where no intrinsics are given.
+CameraIntrinsics sr300_intrinsics(int width = 640, int height = 480);
+}  // namespace ggtwin

@@ -14,6 +14,7 @@ struct DepthReadOptions {
 };
 
 // Throws InputError naming the file: unreadable, unsupported type, wrong shape, empty.
-DepthImage read_depth_image(const std::filesystem::path& path, const DepthReadOptions& options = {});
+DepthImage read_depth_image(const std::filesystem::path& path,
+                            const DepthReadOptions& options = {});
 
 }  // namespace ggtwin

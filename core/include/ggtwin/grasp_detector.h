@@ -8,16 +8,19 @@
 #include "ggtwin/depth_frame.h"
 #include "ggtwin/grasp.h"
 #include "ggtwin/grasp_map.h"
+#include "ggtwin/grasp_postprocess.h"
 #include "ggtwin/plugin.h"
 
 namespace ggtwin {
 
 struct Detection {
-  GraspMap map;                           // over the detector's input crop
-  std::vector<ImageGrasp> image_grasps;   // best first, in the frame's pixel coordinates
-  std::vector<WorldGrasp> world_grasps;   // same order, in the base frame
-  std::vector<double> depth_m;            // depth used for each grasp's back-projection
-  std::map<std::string, double> stage_ms; // latency per stage, for benchmarks and logs
+  GraspMap map;      // over the detector's input crop
+  RawGraspMaps raw;  // unfiltered network heads, where a network made them
+  int crop_row0 = 0, crop_col0 = 0, crop_size = 0;  // the map's window in the frame, px
+  std::vector<ImageGrasp> image_grasps;             // best first, in the frame's pixel coordinates
+  std::vector<WorldGrasp> world_grasps;             // same order, in the base frame
+  std::vector<double> depth_m;                      // depth used for each grasp's back-projection
+  std::map<std::string, double> stage_ms;           // latency per stage, for benchmarks and logs
 };
 
 class GraspDetector : public Plugin {

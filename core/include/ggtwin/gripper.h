@@ -6,10 +6,10 @@
 namespace ggtwin {
 
 struct GripperState {
-  double width_m = 0.0;         // opening between the fingertips
-  double max_width_m = 0.0;     // configured limit
-  bool in_contact = false;      // a finger touches something
-  double grip_force_n = 0.0;    // normal force on the fingers (0 where not measured)
+  double width_m = 0.0;       // opening between the fingertips
+  double max_width_m = 0.0;   // configured limit
+  bool in_contact = false;    // a finger touches something
+  double grip_force_n = 0.0;  // normal force on the fingers (0 where not measured)
 };
 
 class Gripper : public Plugin {

@@ -16,8 +16,8 @@ namespace ggtwin {
 
 struct SourceMark {
   std::string file;
-  int line = 0;    // 1-based; 0 = unknown
-  int column = 0;  // 1-based
+  int line = 0;                           // 1-based; 0 = unknown
+  int column = 0;                         // 1-based
   [[nodiscard]] std::string str() const;  // "file:line:column"
 };
 
@@ -32,8 +32,8 @@ class ParamNode {
 
   Kind kind = Kind::null;
   SourceMark mark;
-  std::string path;    // e.g. "plugins.camera.folder"
-  std::string scalar;  // scalar text
+  std::string path;                                           // e.g. "plugins.camera.folder"
+  std::string scalar;                                         // scalar text
   std::vector<ParamNodePtr> items;                            // list
   std::vector<std::pair<std::string, ParamNodePtr>> entries;  // map, in file order
   mutable bool used = false;

@@ -63,33 +63,31 @@ inline constexpr const char* kCxxAbiTag =
 
 // Exports `Class` (derived from the interface of `kind`) as the library's plugin.
 // kind is one of: camera, arm, gripper, detector, controller, world.
-#define GGTWIN_REGISTER_PLUGIN(Class, plugin_name, plugin_kind, plugin_description)     \
-  namespace {                                                                          \
-  void* ggtwin_plugin_create(char* error, size_t error_size) {                         \
-    try {                                                                              \
-      return static_cast<::ggtwin::Plugin*>(new Class());                             \
-    } catch (const std::exception& e) {                                                \
-      std::snprintf(error, error_size, "%s", e.what());                                \
-    } catch (...) {                                                                    \
-      std::snprintf(error, error_size, "unknown exception");                           \
-    }                                                                                  \
-    return nullptr;                                                                    \
-  }                                                                                    \
-  void ggtwin_plugin_destroy(void* instance) {                                         \
-    delete static_cast<::ggtwin::Plugin*>(instance);                                  \
-  }                                                                                    \
-  const ggtwin_plugin_info ggtwin_plugin_info_v = {                                    \
-      GGTWIN_PLUGIN_ABI_VERSION,                                                       \
-      static_cast<uint32_t>(sizeof(ggtwin_plugin_info)),                               \
-      static_cast<uint32_t>(alignof(ggtwin_plugin_info)),                              \
-      0u,                                                                              \
-      plugin_name,                                                                     \
-      plugin_kind,                                                                     \
-      plugin_description,                                                              \
-      ::ggtwin::kCxxAbiTag,                                                            \
-      &ggtwin_plugin_create,                                                           \
-      &ggtwin_plugin_destroy};                                                         \
-  }                                                                                    \
-  GGTWIN_PLUGIN_EXPORT const ggtwin_plugin_info* ggtwin_plugin_entry(void) {           \
-    return &ggtwin_plugin_info_v;                                                      \
+#define GGTWIN_REGISTER_PLUGIN(Class, plugin_name, plugin_kind, plugin_description)               \
+  namespace {                                                                                     \
+  void* ggtwin_plugin_create(char* error, size_t error_size) {                                    \
+    try {                                                                                         \
+      return static_cast<::ggtwin::Plugin*>(new Class());                                         \
+    } catch (const std::exception& e) {                                                           \
+      std::snprintf(error, error_size, "%s", e.what());                                           \
+    } catch (...) {                                                                               \
+      std::snprintf(error, error_size, "unknown exception");                                      \
+    }                                                                                             \
+    return nullptr;                                                                               \
+  }                                                                                               \
+  void ggtwin_plugin_destroy(void* instance) { delete static_cast<::ggtwin::Plugin*>(instance); } \
+  const ggtwin_plugin_info ggtwin_plugin_info_v = {                                               \
+      GGTWIN_PLUGIN_ABI_VERSION,                                                                  \
+      static_cast<uint32_t>(sizeof(ggtwin_plugin_info)),                                          \
+      static_cast<uint32_t>(alignof(ggtwin_plugin_info)),                                         \
+      0u,                                                                                         \
+      plugin_name,                                                                                \
+      plugin_kind,                                                                                \
+      plugin_description,                                                                         \
+      ::ggtwin::kCxxAbiTag,                                                                       \
+      &ggtwin_plugin_create,                                                                      \
+      &ggtwin_plugin_destroy};                                                                    \
+  }                                                                                               \
+  GGTWIN_PLUGIN_EXPORT const ggtwin_plugin_info* ggtwin_plugin_entry(void) {                      \
+    return &ggtwin_plugin_info_v;                                                                 \
   }

@@ -28,8 +28,8 @@ struct Scenario {
   std::string name;
   std::string description;
   std::uint64_t seed = 0;
-  std::string protocol;     // protocol.kind
-  Params protocol_params;   // protocol map without "kind"
+  std::string protocol;    // protocol.kind
+  Params protocol_params;  // protocol map without "kind"
   std::map<PluginKind, RoleBinding> roles;
   ParamNodePtr root;
 

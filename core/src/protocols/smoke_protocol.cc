@@ -52,17 +52,18 @@ class SmokeProtocol final : public Protocol {
           const WorldGrasp& g = r.detection->world_grasps.front();
           const ImageGrasp& gi = r.detection->image_grasps.front();
           if (frames <= 3) {
-            ctx.out << "t=" << r.time_s << " s frame " << r.frame->sequence << ": best grasp at pixel ("
-                    << gi.u_px << ", " << gi.v_px << ") q=" << g.quality << " -> base "
-                    << g.position_m.transpose() << " m, angle " << g.angle_rad << " rad, width "
-                    << g.width_m << " m\n";
+            ctx.out << "t=" << r.time_s << " s frame " << r.frame->sequence
+                    << ": best grasp at pixel (" << gi.u_px << ", " << gi.v_px
+                    << ") q=" << g.quality << " -> base " << g.position_m.transpose()
+                    << " m, angle " << g.angle_rad << " rad, width " << g.width_m << " m\n";
           }
-          summary["detections"].push_back({{"t_s", r.time_s},
-                                           {"frame", r.frame->sequence},
-                                           {"quality", g.quality},
-                                           {"position_m", {g.position_m.x(), g.position_m.y(), g.position_m.z()}},
-                                           {"angle_rad", g.angle_rad},
-                                           {"width_m", g.width_m}});
+          summary["detections"].push_back(
+              {{"t_s", r.time_s},
+               {"frame", r.frame->sequence},
+               {"quality", g.quality},
+               {"position_m", {g.position_m.x(), g.position_m.y(), g.position_m.z()}},
+               {"angle_rad", g.angle_rad},
+               {"width_m", g.width_m}});
         }
       }
       if (r.command.phase != last_phase) {

@@ -26,4 +26,5 @@ class ConstantPlaneCamera final : public ggtwin::DepthCamera {
 };
 }  // namespace
 
-GGTWIN_REGISTER_PLUGIN(ConstantPlaneCamera, "test_constant_camera", "camera", "test: constant plane")
+GGTWIN_REGISTER_PLUGIN(ConstantPlaneCamera, "test_constant_camera", "camera",
+                       "test: constant plane")

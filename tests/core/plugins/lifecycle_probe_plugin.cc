@@ -22,4 +22,5 @@ class LifecycleProbe final : public ggtwin::Controller {
 };
 }  // namespace
 
-GGTWIN_REGISTER_PLUGIN(LifecycleProbe, "test_lifecycle_probe", "controller", "test: records lifecycle")
+GGTWIN_REGISTER_PLUGIN(LifecycleProbe, "test_lifecycle_probe", "controller",
+                       "test: records lifecycle")

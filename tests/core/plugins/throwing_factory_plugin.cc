@@ -7,8 +7,12 @@ namespace {
 class ThrowingArm final : public ggtwin::Arm {
  public:
   ThrowingArm() { throw std::runtime_error("USB device /dev/kinova0 not present"); }
-  [[nodiscard]] Eigen::Isometry3d T_base_tool() const override { return Eigen::Isometry3d::Identity(); }
-  [[nodiscard]] Eigen::Isometry3d T_base_camera() const override { return Eigen::Isometry3d::Identity(); }
+  [[nodiscard]] Eigen::Isometry3d T_base_tool() const override {
+    return Eigen::Isometry3d::Identity();
+  }
+  [[nodiscard]] Eigen::Isometry3d T_base_camera() const override {
+    return Eigen::Isometry3d::Identity();
+  }
   void command_twist(const ggtwin::Twist&) override {}
   void stop() override {}
 };

@@ -10,4 +10,5 @@ class NotADetector final : public ggtwin::Gripper {
 };
 }  // namespace
 
-GGTWIN_REGISTER_PLUGIN(NotADetector, "test_wrong_kind", "detector", "test: interface does not match kind")
+GGTWIN_REGISTER_PLUGIN(NotADetector, "test_wrong_kind", "detector",
+                       "test: interface does not match kind")

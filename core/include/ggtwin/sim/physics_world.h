@@ -1,0 +1,121 @@
+// Role "world" in simulation: one Bullet multibody world shared by the sim camera, arm
+// and gripper plugins (they reach it through PluginContext::world and dynamic_cast).
+// Bullet types appear here on purpose: only sim plugins include this header, and they
+// link ggtwin::sim, which brings Bullet.
+//
+// Frames and units: one world frame "base" (the robot base), z up, metres, seconds,
+// kilograms, newtons. The table top is the plane z = table_top_z_m(); objects lie in
+// the workspace rectangle workspace() on it. Step order (World::step): every
+// participant's callback (motor targets, kinematic bodies), then one Bullet step of
+// step_s(), then the clock advances. Single-threaded; same seed and same calls ->
+// same state bit for bit.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ggtwin/sim/object_spec.h"
+#include "ggtwin/world.h"
+
+class btCollisionObject;
+class btMultiBodyDynamicsWorld;
+
+namespace ggtwin::sim {
+
+// A rigid object in the world, as the camera and the lift test see it.
+struct SimObject {
+  int id = -1;
+  std::string name;  // manifest name, e.g. "mug"
+  Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
+  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing
+  const btCollisionObject* body = nullptr;  // its Bullet body (a btRigidBody)
+};
+
+// The rectangle objects are placed in, on the table top (base frame, metres).
+struct Workspace {
+  Eigen::Vector2d center_xy_m{0.45, 0.0};
+  Eigen::Vector2d size_xy_m{0.25, 0.30};  // paper Sec. V: about 250 x 300 mm
+  [[nodiscard]] bool contains(const Eigen::Vector2d& xy_m, double margin_m = 0.0) const;
+};
+
+// The Bullet bodies of the gripper's two fingers (finger links, pads, tips). Either
+// list may hold several colliders (e.g. a btMultiBodyLinkCollider per phalanx).
+struct FingerBodies {
+  std::vector<const btCollisionObject*> left;
+  std::vector<const btCollisionObject*> right;
+};
+
+struct LiftTestOptions {
+  double min_height_m = 0.02;  // lowest point of the object above the table top
+  double contact_distance_m = 0.002;  // a contact point this close counts as touching
+  double max_slip_m = 0.05;    // more slip than this (in the finger frame) fails
+};
+
+// The lift test's verdict and the physical quantities behind it.
+struct LiftOutcome {
+  bool success = false;
+  std::string reason;  // "held", or why not, e.g. "object touches the table"
+  int object_id = -1;  // the object the test judged (-1: none near the fingers)
+  std::string object_name;
+  bool touches_left = false, touches_right = false, touches_table = false;
+  double force_left_n = 0.0;   // normal contact force finger -> object, last step
+  double force_right_n = 0.0;
+  double height_m = 0.0;       // lowest AABB point of the object above the table top
+  double lift_m = 0.0;         // rise of the object's origin since begin_lift_test
+  double slip_m = 0.0;         // motion of the object in the left finger's frame since begin
+};
+
+class PhysicsWorld : public World {
+ public:
+  ~PhysicsWorld() override;
+  [[nodiscard]] virtual btMultiBodyDynamicsWorld& dynamics() = 0;
+
+  // --- scene ---
+  [[nodiscard]] virtual double table_top_z_m() const = 0;
+  [[nodiscard]] virtual const Workspace& workspace() const = 0;
+  // The static table body (contacts with it mean "on the table").
+  [[nodiscard]] virtual const btCollisionObject* table_body() const = 0;
+
+  // --- objects ---
+  [[nodiscard]] virtual std::vector<SimObject> objects() const = 0;
+  // The object `body` belongs to, or -1 (robot link, table, unknown).
+  [[nodiscard]] virtual int object_id_of(const btCollisionObject* body) const = 0;
+  // Adds an object at rest at T_base_object; returns its id (ids are never reused).
+  // Throws InputError/ConfigError for a bad shape (missing mesh, empty hull).
+  virtual int add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_base_object) = 0;
+  virtual void remove_object(int id) = 0;
+  virtual void remove_all_objects() = 0;
+  // Moves object `id` by translation_m (base frame) and rotates it by `rotation` about
+  // its own origin (axis in the base frame), and zeroes its velocity: the dynamic
+  // protocols' perturbation. Unknown id -> InputError.
+  virtual void perturb_object(int id, const Eigen::Vector3d& translation_m,
+                              const Eigen::AngleAxisd& rotation) = 0;
+  // "Shaken in a box and emptied" (paper Sec. V-B): drops `specs` one after another
+  // from random poses above the workspace (random with `seed` only), lets them settle
+  // inside a temporary fence around the workspace, removes the fence and settles
+  // again. Advances simulated time (and calls participants). Returns the new ids.
+  virtual std::vector<int> drop_objects(const std::vector<ObjectSpec>& specs,
+                                        std::uint64_t seed) = 0;
+  // Steps until every object is at rest (speed < 5 mm/s, < 0.05 rad/s) or max_s passes;
+  // returns whether it settled.
+  virtual bool settle(double max_s) = 0;
+
+  // --- lift test (close, begin, lift + hold, end) ---
+  // Call once the fingers have closed on the object, before lifting: remembers every
+  // object's pose in the left finger's frame (for slip) and its height (for lift).
+  virtual void begin_lift_test(const FingerBodies& fingers) = 0;
+  // Call after lifting to the start height and the hold time. Judges the object in
+  // contact with both fingers (else the one touching a finger, else -1): success when
+  // it touches both fingers, not the table, is min_height_m above the table top and
+  // slipped at most max_slip_m. Without begin_lift_test, lift_m and slip_m are 0.
+  [[nodiscard]] virtual LiftOutcome end_lift_test(const FingerBodies& fingers,
+                                                  const LiftTestOptions& options = {}) const = 0;
+
+  // A hash of every body's pose and velocity and every multibody's joint state, bit
+  // for bit (determinism checks), FNV-1a over the raw floating-point bytes.
+  [[nodiscard]] virtual std::uint64_t state_hash() const = 0;
+};
+
+}  // namespace ggtwin::sim

@@ -1,0 +1,23 @@
+# ggtwin_sim: what the simulation plugins share (Bullet world interface, URDF loading,
+# object meshes, FCL checks). Plugins link it instead of linking each other.
+find_package(Bullet REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)
+file(GLOB_RECURSE GGTWIN_SIM_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc")
+add_library(ggtwin_sim SHARED ${GGTWIN_SIM_SOURCES})
+add_library(ggtwin::sim ALIAS ggtwin_sim)
+set_target_properties(ggtwin_sim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                            EXPORT_NAME sim)
+target_include_directories(ggtwin_sim SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
+target_link_libraries(ggtwin_sim PUBLIC ggtwin::core ${BULLET_LIBRARIES}
+                                 PRIVATE urdfdom::urdfdom_model fcl)
+ggtwin_target_warnings(ggtwin_sim)
+install(TARGETS ggtwin_sim EXPORT ggtwinTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Object sets (objects/*.yaml): found in the source tree from a build, else installed.
+target_compile_definitions(ggtwin_sim PRIVATE
+  GGTWIN_SOURCE_OBJECTS_DIR="${PROJECT_SOURCE_DIR}/objects"
+  GGTWIN_INSTALL_OBJECTS_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/ggtwin/objects")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/objects/" DESTINATION "${CMAKE_INSTALL_DATADIR}/ggtwin/objects")
+# URDF checks (robot_model.cc) read the XML with TinyXML, the parser urdfdom itself uses.
+find_library(GGTWIN_TINYXML_LIBRARY tinyxml REQUIRED)
+target_link_libraries(ggtwin_sim PRIVATE ${GGTWIN_TINYXML_LIBRARY})

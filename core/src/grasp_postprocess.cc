@@ -1,0 +1,67 @@
+#include "ggtwin/grasp_postprocess.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "ggtwin/error.h"
+
+namespace ggtwin {
+namespace {
+
+// skimage/scipy's gaussian: radius = round(4 sigma), edges replicate ('nearest').
+void gaussian_in_place(std::vector<float>& v, int size, double sigma) {
+  if (sigma <= 0.0) return;
+  cv::Mat m(size, size, CV_32F, v.data());
+  const int radius = static_cast<int>(4.0 * sigma + 0.5);
+  cv::GaussianBlur(m, m, cv::Size(2 * radius + 1, 2 * radius + 1), sigma, sigma,
+                   cv::BORDER_REPLICATE);
+}
+
+}  // namespace
+
+GraspMap postprocess(const RawGraspMaps& raw, const PostprocessOptions& o) {
+  const std::size_t n = static_cast<std::size_t>(raw.size) * static_cast<std::size_t>(raw.size);
+  if (raw.size <= 0 || raw.q.size() != n || raw.cos2phi.size() != n || raw.sin2phi.size() != n ||
+      raw.width.size() != n) {
+    throw InputError("raw grasp maps are empty or of mismatched sizes");
+  }
+  GraspMap map(raw.size);
+  map.quality = raw.q;
+  for (std::size_t i = 0; i < n; ++i) {
+    map.angle_rad[i] = 0.5f * std::atan2(raw.sin2phi[i], raw.cos2phi[i]);
+    map.width_px[i] = static_cast<float>(o.width_scale_px) * raw.width[i];
+  }
+  gaussian_in_place(map.quality, raw.size, o.q_sigma_px);
+  gaussian_in_place(map.angle_rad, raw.size, o.angle_sigma_px);
+  gaussian_in_place(map.width_px, raw.size, o.width_sigma_px);
+  return map;
+}
+
+std::vector<ImageGrasp> grasps_from_map(const GraspMap& map, const PeakOptions& options) {
+  std::vector<ImageGrasp> grasps;
+  if (map.size <= 0 || options.max_peaks <= 0) return grasps;
+  auto make = [&](int row, int col) {
+    const std::size_t i = map.index(row, col);
+    ImageGrasp g;
+    g.u_px = col;
+    g.v_px = row;
+    g.angle_rad = wrap_grasp_angle(map.angle_rad[i]);
+    g.width_px = map.width_px[i];
+    g.quality = map.quality[i];
+    return g;
+  };
+  // The best grasp is the global maximum of Q, wherever it lies; the local maxima
+  // (spaced, thresholded, off the border) follow as alternatives.
+  const auto best = std::max_element(map.quality.begin(), map.quality.end());
+  const int best_index = static_cast<int>(best - map.quality.begin());
+  grasps.push_back(make(best_index / map.size, best_index % map.size));
+  for (const Peak& p : peak_local_max(map.quality.data(), map.size, map.size, options)) {
+    if (static_cast<int>(grasps.size()) == options.max_peaks) break;
+    if (p.row * map.size + p.col == best_index) continue;
+    grasps.push_back(make(p.row, p.col));
+  }
+  return grasps;
+}
+
+}  // namespace ggtwin

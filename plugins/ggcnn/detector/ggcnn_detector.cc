@@ -1,0 +1,120 @@
+// Detector "ggcnn": the paper's pipeline. Depth frame -> centred square crop -> 300 px
+// -> inpaint -> mean-subtract, clip -> GG-CNN (oneDNN) -> angle/width decoding and
+// Gaussian filtering -> best grasp and local maxima -> back-projection (Eq. 1).
+#include <chrono>
+
+#include "ggcnn/architectures.h"
+#include "ggcnn/dnnl_network.h"
+#include "ggcnn/model_loader.h"
+#include "ggcnn/threading.h"
+#include "ggtwin/depth_preprocess.h"
+#include "ggtwin/error.h"
+#include "ggtwin/grasp_detector.h"
+#include "ggtwin/grasp_transforms.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::filesystem::path default_weights(ggcnn::Architecture a) {
+  // Until the project ships its own model, the official Cornell weights are read
+  // from the shared data folder (never copied into the repo).
+  return a == ggcnn::Architecture::ggcnn
+             ? "${GGTWIN_SHARED_DATA}/weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt"
+             : "${GGTWIN_SHARED_DATA}/weights/ggcnn2_cornell/epoch_50_cornell_statedict.pt";
+}
+
+class GgcnnDetector final : public ggtwin::GraspDetector {
+ public:
+  void configure(const ggtwin::PluginContext& ctx) override {
+    const auto& p = ctx.params;
+    std::optional<ggcnn::Architecture> arch;
+    if (p.has("arch")) {
+      try {
+        arch = ggcnn::parse_architecture(p.get_string("arch"));
+      } catch (const std::invalid_argument& e) {
+        p.fail("arch", e.what());
+      }
+    }
+    const std::filesystem::path model_path =
+        p.has("model") ? p.get_path("model")
+                       : std::filesystem::path(ggtwin::expand_env(
+                             default_weights(arch.value_or(ggcnn::Architecture::ggcnn)).string()));
+    crop_px_ = static_cast<int>(p.get_int("crop_px", 400));
+    post_.q_sigma_px = p.get_double("q_sigma_px", 2.0);
+    post_.angle_sigma_px = p.get_double("angle_sigma_px", 2.0);
+    post_.width_sigma_px = p.get_double("width_sigma_px", 1.0);
+    post_.peaks.max_peaks = static_cast<int>(p.get_int("top_k", 3));
+    post_.peaks.min_distance = static_cast<int>(p.get_int("min_distance_px", 10));
+    post_.peaks.threshold = static_cast<float>(p.get_double("threshold", 0.1));
+    const int threads = static_cast<int>(p.get_int("threads", 2));
+    if (crop_px_ <= 0) p.fail("crop_px", "must be positive");
+    if (post_.peaks.max_peaks <= 0) p.fail("top_k", "must be positive");
+    if (threads <= 0) p.fail("threads", "must be positive");
+    // ModelError is an InputError: a bad weights file exits 2 in the CLI.
+    const ggcnn::NetworkModel model = ggcnn::load_network_model(model_path, arch);
+    arch_ = model.architecture;
+    ggcnn::set_num_threads(threads);
+    network_ = std::make_unique<ggcnn::DnnlNetwork>(model);
+    input_size_ = model.input_size;
+  }
+
+  ggtwin::Detection detect(const ggtwin::DepthFrame& frame) override {
+    if (!network_) throw std::logic_error("ggcnn detector used before configure()");
+    const auto t0 = Clock::now();
+    const ggtwin::CropWindow window = ggtwin::centred_crop(frame.image, crop_px_, input_size_);
+    const ggtwin::PreparedDepth in = ggtwin::prepare_depth(frame.image, window);
+    ggtwin::Detection det;
+    det.stage_ms["preprocess"] = ms_since(t0);
+
+    const auto t1 = Clock::now();
+    network_->forward(in.network_in.data(), input_size_, outputs_);
+    det.stage_ms["network"] = ms_since(t1);
+
+    const auto t2 = Clock::now();
+    det.raw.size = outputs_.size;
+    det.raw.q = outputs_.q;
+    det.raw.cos2phi = outputs_.cos2phi;
+    det.raw.sin2phi = outputs_.sin2phi;
+    det.raw.width = outputs_.width;
+    det.map = ggtwin::postprocess(det.raw, post_);
+    det.crop_row0 = window.row0;
+    det.crop_col0 = window.col0;
+    det.crop_size = window.size;
+    det.stage_ms["postprocess"] = ms_since(t2);
+
+    const auto t3 = Clock::now();
+    for (const ggtwin::ImageGrasp& g : ggtwin::grasps_from_map(det.map, post_.peaks)) {
+      const double depth_m =
+          in.depth_m[det.map.index(static_cast<int>(g.v_px), static_cast<int>(g.u_px))];
+      ggtwin::ImageGrasp gi = g;  // network pixels -> the frame's pixels
+      gi.u_px = window.input_u(g.u_px);
+      gi.v_px = window.input_v(g.v_px);
+      gi.width_px = g.width_px * window.scale();
+      det.image_grasps.push_back(gi);
+      det.world_grasps.push_back(
+          ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera));
+      det.depth_m.push_back(depth_m);
+    }
+    det.stage_ms["grasps"] = ms_since(t3);
+    det.stage_ms["total"] = ms_since(t0);
+    return det;
+  }
+
+ private:
+  std::unique_ptr<ggcnn::DnnlNetwork> network_;
+  ggcnn::RawOutputs outputs_;
+  ggcnn::Architecture arch_ = ggcnn::Architecture::ggcnn;
+  ggtwin::PostprocessOptions post_;
+  int crop_px_ = 400;
+  int input_size_ = 300;
+};
+
+}  // namespace
+
+GGTWIN_REGISTER_PLUGIN(
+    GgcnnDetector, "ggcnn", "detector",
+    "GG-CNN / GG-CNN2 grasp maps on oneDNN, with the paper's pre- and post-processing")
