@@ -48,16 +48,18 @@ PreparedDepth prepare_depth(const DepthImage& image, const CropWindow& window) {
     resized = crop;
     mask = invalid;
   } else {
-    // Area averaging over valid pixels only (normalised convolution): an output pixel
-    // is the mean of the valid depths it covers, and invalid when less than half of
-    // its area was valid. Holes never leak zeros into depths, and do not grow.
+    // Bilinear resampling over valid pixels only (normalised convolution): an output
+    // pixel is the weighted mean of the valid depths under its kernel, and invalid when
+    // less than half of the weight was valid. Holes never leak zeros into depths, and do
+    // not grow. (The reference robot code resizes bilinearly too, holes included.)
     cv::Mat valid_f, weight, weighted;
     cv::Mat(~invalid).convertTo(valid_f, CV_32F, 1.0 / 255.0);
-    cv::resize(crop, weighted, out, 0, 0, cv::INTER_AREA);  // invalid pixels hold 0
-    cv::resize(valid_f, weight, out, 0, 0, cv::INTER_AREA);
+    cv::resize(crop, weighted, out, 0, 0, cv::INTER_LINEAR);  // invalid pixels hold 0
+    cv::resize(valid_f, weight, out, 0, 0, cv::INTER_LINEAR);
     mask = weight < 0.5f;
+    // Where the weight is tiny the ratio is still a mean of valid depths; those pixels
+    // are masked and inpainted below, so they need no clearing.
     cv::divide(weighted, cv::max(weight, 1e-6f), resized);
-    resized.setTo(0.0f, mask);
   }
   const double invalid_fraction = static_cast<double>(cv::countNonZero(mask)) / (out.area());
   if (invalid_fraction >= 1.0) throw InputError("depth image has no valid pixel in the crop");
@@ -75,7 +77,9 @@ PreparedDepth prepare_depth(const DepthImage& image, const CropWindow& window) {
   PreparedDepth p;
   p.window = window;
   p.invalid_fraction = invalid_fraction;
-  p.depth_m.assign(resized.begin<float>(), resized.end<float>());
+  if (!resized.isContinuous()) resized = resized.clone();
+  const float* src = resized.ptr<float>(0);
+  p.depth_m.assign(src, src + resized.total());
   p.mean_depth_m = cv::mean(resized)[0];
   p.network_in.resize(p.depth_m.size());
   for (std::size_t i = 0; i < p.depth_m.size(); ++i) {
