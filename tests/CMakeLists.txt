@@ -13,7 +13,7 @@ function(ggtwin_add_test_suite name dir)
     GGTWIN_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
     GGTWIN_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   ggtwin_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}."
     PROPERTIES ENVIRONMENT "GGTWIN_PLUGIN_PATH=;OMP_NUM_THREADS=2")
 endfunction()
 

@@ -26,16 +26,16 @@ struct ShapePart {
 };
 
 struct ObjectSpec {
-  std::string name;       // lower_snake_case, unique within its set, e.g. "golf_ball"
-  std::string set;        // e.g. "household"
+  std::string name;  // lower_snake_case, unique within its set, e.g. "golf_ball"
+  std::string set;   // e.g. "household"
   double mass_kg = 0.1;
-  double friction = 0.8;  // Coulomb coefficient (Bullet combines by product)
+  double friction = 0.8;             // Coulomb coefficient (Bullet combines by product)
   double rolling_friction = 0.0005;  // m; stops spheres rolling forever
   double restitution = 0.0;
-  double scale = 1.0;             // uniform scale applied to every part (and mesh)
-  bool no_depth_return = false;   // black/reflective: the depth camera sees nothing
-  std::vector<ShapePart> parts;   // at least one
-  std::string source;             // "file:line:column" of the manifest entry
+  double scale = 1.0;            // uniform scale applied to every part (and mesh)
+  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing
+  std::vector<ShapePart> parts;  // at least one
+  std::string source;            // "file:line:column" of the manifest entry
 };
 
 }  // namespace ggtwin::sim

@@ -29,7 +29,7 @@ struct SimObject {
   int id = -1;
   std::string name;  // manifest name, e.g. "mug"
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
-  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing
+  bool no_depth_return = false;             // black/reflective: the depth camera sees nothing
   const btCollisionObject* body = nullptr;  // its Bullet body (a btRigidBody)
 };
 
@@ -48,9 +48,9 @@ struct FingerBodies {
 };
 
 struct LiftTestOptions {
-  double min_height_m = 0.02;  // lowest point of the object above the table top
+  double min_height_m = 0.02;         // lowest point of the object above the table top
   double contact_distance_m = 0.002;  // a contact point this close counts as touching
-  double max_slip_m = 0.05;    // more slip than this (in the finger frame) fails
+  double max_slip_m = 0.05;           // more slip than this (in the finger frame) fails
 };
 
 // The lift test's verdict and the physical quantities behind it.
@@ -60,11 +60,11 @@ struct LiftOutcome {
   int object_id = -1;  // the object the test judged (-1: none near the fingers)
   std::string object_name;
   bool touches_left = false, touches_right = false, touches_table = false;
-  double force_left_n = 0.0;   // normal contact force finger -> object, last step
+  double force_left_n = 0.0;  // normal contact force finger -> object, last step
   double force_right_n = 0.0;
-  double height_m = 0.0;       // lowest AABB point of the object above the table top
-  double lift_m = 0.0;         // rise of the object's origin since begin_lift_test
-  double slip_m = 0.0;         // motion of the object in the left finger's frame since begin
+  double height_m = 0.0;  // lowest AABB point of the object above the table top
+  double lift_m = 0.0;    // rise of the object's origin since begin_lift_test
+  double slip_m = 0.0;    // motion of the object in the left finger's frame since begin
 };
 
 class PhysicsWorld : public World {

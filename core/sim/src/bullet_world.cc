@@ -1,0 +1,556 @@
+#include "ggtwin/sim/bullet_world.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "ggtwin/error.h"
+#include "ggtwin/sim/object_manifest.h"
+
+namespace ggtwin::sim {
+namespace {
+
+btScalar s(double v) { return static_cast<btScalar>(v); }
+
+Eigen::Isometry3d to_eigen(const btTransform& T) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  const btMatrix3x3& R = T.getBasis();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out.linear()(r, c) = static_cast<double>(R[r][c]);
+  out.translation() = Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z());
+  return out;
+}
+
+btTransform to_bt(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  const Eigen::Vector3d p = T.translation();
+  return btTransform(btQuaternion(s(q.x()), s(q.y()), s(q.z()), s(q.w())),
+                     btVector3(s(p.x()), s(p.y()), s(p.z())));
+}
+
+// FNV-1a over raw bytes.
+struct Hasher {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= p[i];
+      h *= 1099511628211ull;
+    }
+  }
+  void scalar(btScalar v) { bytes(&v, sizeof v); }
+  void vec(const btVector3& v) {
+    for (int i = 0; i < 3; ++i) scalar(v[i]);  // not the 4th (padding) float
+  }
+  void transform(const btTransform& T) {
+    for (int r = 0; r < 3; ++r) vec(T.getBasis()[r]);
+    vec(T.getOrigin());
+  }
+};
+
+// Uniform in [0, 1) from the generator's bits alone (the same on every standard library).
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+}  // namespace
+
+struct BulletWorld::Bullet {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btBoxShape table_shape{btVector3(0.5f, 0.5f, 0.025f)};
+  std::unique_ptr<btRigidBody> table;
+  std::vector<std::unique_ptr<btBoxShape>> fence_shapes;
+  std::vector<std::unique_ptr<btRigidBody>> fence;
+};
+
+struct BulletWorld::Body {
+  int id = -1;
+  std::string name;
+  bool no_depth_return = false;
+  std::unique_ptr<ObjectShape> shape;
+  std::unique_ptr<btDefaultMotionState> motion;
+  std::unique_ptr<btRigidBody> rigid;
+};
+
+BulletWorld::BulletWorld() : BulletWorld(BulletWorldConfig{}) {}
+BulletWorld::BulletWorld(const BulletWorldConfig& config) { reset(config); }
+
+BulletWorld::~BulletWorld() {
+  remove_all_objects();
+  remove_fence();
+  if (bullet_ && bullet_->table) bullet_->world.removeRigidBody(bullet_->table.get());
+}
+
+void BulletWorld::reset(const BulletWorldConfig& config) {
+  if (!(config.step_s > 0.0 && config.step_s <= 0.01))
+    throw InputError("step_s must be in (0, 0.01] s for stable grasps");
+  if (config.solver_iterations < 1 || config.solver_iterations > 1000)
+    throw InputError("solver_iterations must be in [1, 1000]");
+  remove_all_objects();
+  remove_fence();
+  if (bullet_ && bullet_->table) bullet_->world.removeRigidBody(bullet_->table.get());
+  bullet_.reset();
+  config_ = config;
+  bullet_ = std::make_unique<Bullet>();
+  world_ = &bullet_->world;
+  world_->setGravity(btVector3(0, 0, s(-config.gravity_mps2)));
+  btContactSolverInfo& info = world_->getSolverInfo();
+  info.m_numIterations = config.solver_iterations;
+  // Split impulse only for deep penetrations (Bullet's default threshold, -4 cm): the
+  // shallow squeeze of a closed gripper must stay a normal force, so friction can hold.
+  info.m_splitImpulse = 1;
+  info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // deterministic order
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  // Table: a static box whose top face is z = table_top_z_m.
+  const Eigen::Vector3d half = 0.5 * config.table_size_m;
+  bullet_->table_shape = btBoxShape(btVector3(s(half.x()), s(half.y()), s(half.z())));
+  bullet_->table_shape.setMargin(0.001f);
+  btTransform T_table(btQuaternion::getIdentity(),
+                      btVector3(s(config.table_center_xy_m.x()), s(config.table_center_xy_m.y()),
+                                s(config.table_top_z_m - half.z())));
+  btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, &bullet_->table_shape);
+  ci.m_startWorldTransform = T_table;
+  ci.m_friction = s(config.table_friction);
+  // Bullet multiplies the two bodies' rolling friction: 1 here makes each
+  // object's own rolling_friction_m the effective one against the table.
+  ci.m_rollingFriction = 1.0f;
+  bullet_->table = std::make_unique<btRigidBody>(ci);
+  world_->addRigidBody(bullet_->table.get());
+  clock_.reset();
+  lift_start_.clear();
+  lift_start_z_.clear();
+}
+
+void BulletWorld::configure(const PluginContext& ctx) {
+  const Params& p = ctx.params;
+  BulletWorldConfig c;
+  c.step_s = p.get_double("step_s", c.step_s);
+  if (!(c.step_s > 0.0 && c.step_s <= 0.01)) p.fail("step_s", "step_s must be in (0, 0.01] s");
+  c.solver_iterations = static_cast<int>(p.get_int("solver_iterations", c.solver_iterations));
+  if (c.solver_iterations < 1 || c.solver_iterations > 1000)
+    p.fail("solver_iterations", "solver_iterations must be in [1, 1000]");
+  c.gravity_mps2 = p.get_double("gravity_mps2", c.gravity_mps2);
+  c.table_top_z_m = p.get_double("table_top_z_m", c.table_top_z_m);
+  c.table_size_m = p.get_vector_opt("table_size_m", 3).value_or(c.table_size_m);
+  if (!(c.table_size_m.minCoeff() > 0.0)) p.fail("table_size_m", "table sizes must be positive");
+  c.table_friction = p.get_double("table_friction", c.table_friction);
+  c.workspace.center_xy_m =
+      p.get_vector_opt("workspace_center_xy_m", 2).value_or(c.workspace.center_xy_m);
+  c.table_center_xy_m = p.get_vector_opt("table_center_xy_m", 2).value_or(c.workspace.center_xy_m);
+  c.workspace.size_xy_m =
+      p.get_vector_opt("workspace_size_xy_m", 2).value_or(c.workspace.size_xy_m);
+  if (!(c.workspace.size_xy_m.minCoeff() > 0.0))
+    p.fail("workspace_size_xy_m", "workspace sizes must be positive");
+  const std::string placement = p.get_string("placement", "drop");
+  if (placement != "drop" && placement != "none")
+    p.fail("placement", "placement must be 'drop' or 'none', found '" + placement + "'");
+  const auto seed =
+      static_cast<std::uint64_t>(p.get_int("drop_seed", static_cast<std::int64_t>(ctx.seed)));
+  std::vector<ObjectSpec> specs = select_objects(p);
+  reset(c);
+  if (placement == "drop" && !specs.empty()) drop_objects(specs, seed);
+}
+
+std::vector<ObjectSpec> BulletWorld::select_objects(const Params& p) {
+  std::vector<ObjectManifest> manifests;
+  const std::filesystem::path dir = p.get_path("objects_dir", default_objects_dir());
+  auto list = [&p](const std::string& key) {
+    std::vector<std::pair<std::string, ParamNodePtr>> out;
+    const ParamNodePtr n = p.node()->find(key);
+    if (!n) return out;
+    n->used = true;
+    if (n->kind == ParamNode::Kind::scalar) {
+      out.emplace_back(n->as_string(), n);
+      return out;
+    }
+    if (n->kind != ParamNode::Kind::list) n->fail(key + " must be a name or a list of names");
+    for (const auto& item : n->items) out.emplace_back(item->as_string(), item);
+    return out;
+  };
+  for (const auto& [set, node] : list("object_sets")) {
+    const auto file = dir / (set + ".yaml");
+    if (!std::filesystem::exists(file))
+      node->fail("no object set '" + set + "' (" + file.string() + ")");
+    manifests.push_back(load_object_manifest(file));
+  }
+  for (const auto& [path, node] : list("manifests")) {
+    std::filesystem::path file;
+    try {
+      file = expand_env(path);
+    } catch (const InputError& e) {
+      node->fail(e.what());
+    }
+    if (file.is_relative() && !p.base_dir().empty()) file = p.base_dir() / file;
+    if (!std::filesystem::exists(file)) node->fail("object manifest not found: " + file.string());
+    manifests.push_back(load_object_manifest(file));
+  }
+  const auto wanted = list("objects");
+  std::vector<ObjectSpec> out;
+  if (wanted.empty()) {
+    for (const auto& m : manifests) out.insert(out.end(), m.objects.begin(), m.objects.end());
+    return out;
+  }
+  for (const auto& [name, node] : wanted) {
+    const ObjectSpec* found = nullptr;
+    for (const auto& m : manifests)
+      for (const auto& o : m.objects)
+        if (found == nullptr && o.name == name) found = &o;
+    if (found == nullptr) node->fail("no object '" + name + "' in the object sets given");
+    out.push_back(*found);
+  }
+  return out;
+}
+
+void BulletWorld::cleanup() {
+  remove_all_objects();
+  participants_.clear();
+}
+
+void BulletWorld::step() {
+  for (auto& p : participants_) p.callback(config_.step_s);
+  world_->stepSimulation(s(config_.step_s), 0, s(config_.step_s));
+  clock_.advance(config_.step_s);
+}
+
+int BulletWorld::add_participant(std::string name, StepCallback callback) {
+  participants_.push_back({next_participant_id_, std::move(name), std::move(callback)});
+  return next_participant_id_++;
+}
+
+void BulletWorld::remove_participant(int id) {
+  std::erase_if(participants_, [id](const Participant& p) { return p.id == id; });
+}
+
+const btCollisionObject* BulletWorld::table_body() const { return bullet_->table.get(); }
+
+const BulletWorld::Body& BulletWorld::body(int id) const {
+  const auto it = bodies_.find(id);
+  if (it == bodies_.end()) throw InputError("no object with id " + std::to_string(id));
+  return *it->second;
+}
+
+std::vector<SimObject> BulletWorld::objects() const {
+  std::vector<SimObject> out;
+  for (const auto& [id, b] : bodies_) {
+    SimObject o;
+    o.id = id;
+    o.name = b->name;
+    o.no_depth_return = b->no_depth_return;
+    o.body = b->rigid.get();
+    o.T_base_object = to_eigen(b->rigid->getWorldTransform() * b->shape->T_object_com.inverse());
+    out.push_back(o);
+  }
+  return out;
+}
+
+int BulletWorld::object_id_of(const btCollisionObject* body) const {
+  for (const auto& [id, b] : bodies_)
+    if (b->rigid.get() == body) return id;
+  return -1;
+}
+
+int BulletWorld::add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_base_object) {
+  auto b = std::make_unique<Body>();
+  b->id = next_object_id_;
+  b->name = spec.name;
+  b->no_depth_return = spec.no_depth_return;
+  b->shape = build_object_shape(spec);
+  const btTransform T_com = to_bt(T_base_object) * b->shape->T_object_com;
+  b->motion = std::make_unique<btDefaultMotionState>(T_com);
+  btRigidBody::btRigidBodyConstructionInfo ci(s(spec.mass_kg), b->motion.get(),
+                                              b->shape->compound.get(), b->shape->inertia_kgm2);
+  ci.m_friction = s(spec.friction);
+  ci.m_rollingFriction = s(spec.rolling_friction);
+  ci.m_restitution = s(spec.restitution);
+  b->rigid = std::make_unique<btRigidBody>(ci);
+  // Small objects: continuous collision against tunnelling through the table or fingers.
+  b->rigid->setCcdMotionThreshold(s(0.5 * b->shape->bounding_radius_m));
+  b->rigid->setCcdSweptSphereRadius(s(0.2 * b->shape->bounding_radius_m));
+  world_->addRigidBody(b->rigid.get());
+  bodies_[b->id] = std::move(b);
+  return next_object_id_++;
+}
+
+void BulletWorld::remove_object(int id) {
+  const auto it = bodies_.find(id);
+  if (it == bodies_.end()) throw InputError("no object with id " + std::to_string(id));
+  world_->removeRigidBody(it->second->rigid.get());
+  bodies_.erase(it);
+  lift_start_.erase(id);
+  lift_start_z_.erase(id);
+}
+
+void BulletWorld::remove_all_objects() {
+  while (!bodies_.empty()) remove_object(bodies_.begin()->first);
+}
+
+void BulletWorld::perturb_object(int id, const Eigen::Vector3d& translation_m,
+                                 const Eigen::AngleAxisd& rotation) {
+  const Body& b = body(id);
+  const Eigen::Isometry3d T =
+      to_eigen(b.rigid->getWorldTransform() * b.shape->T_object_com.inverse());
+  Eigen::Isometry3d T_new = Eigen::Isometry3d::Identity();
+  T_new.linear() = rotation.toRotationMatrix() * T.linear();
+  T_new.translation() = T.translation() + translation_m;
+  const btTransform T_com = to_bt(T_new) * b.shape->T_object_com;
+  b.rigid->setWorldTransform(T_com);
+  b.rigid->setInterpolationWorldTransform(T_com);
+  b.motion->setWorldTransform(T_com);
+  b.rigid->setLinearVelocity(btVector3(0, 0, 0));
+  b.rigid->setAngularVelocity(btVector3(0, 0, 0));
+  b.rigid->activate(true);
+  // Forget cached contacts of the old pose.
+  world_->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+      b.rigid->getBroadphaseHandle(), world_->getDispatcher());
+}
+
+void BulletWorld::add_fence() {
+  const Workspace& w = config_.workspace;
+  const double t = 0.02, h = config_.fence_height_m;
+  const double z = config_.table_top_z_m + 0.5 * h;
+  const Eigen::Vector2d half = 0.5 * w.size_xy_m;
+  struct Wall {
+    double x, y, hx, hy;
+  };
+  const Wall walls[4] = {{half.x() + 0.5 * t, 0, 0.5 * t, half.y() + t},
+                         {-half.x() - 0.5 * t, 0, 0.5 * t, half.y() + t},
+                         {0, half.y() + 0.5 * t, half.x() + t, 0.5 * t},
+                         {0, -half.y() - 0.5 * t, half.x() + t, 0.5 * t}};
+  for (const Wall& wall : walls) {
+    auto shape = std::make_unique<btBoxShape>(btVector3(s(wall.hx), s(wall.hy), s(0.5 * h)));
+    shape->setMargin(0.001f);
+    btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, shape.get());
+    ci.m_startWorldTransform.setIdentity();
+    ci.m_startWorldTransform.setOrigin(
+        btVector3(s(w.center_xy_m.x() + wall.x), s(w.center_xy_m.y() + wall.y), s(z)));
+    ci.m_friction = 0.3f;
+    auto rb = std::make_unique<btRigidBody>(ci);
+    world_->addRigidBody(rb.get());
+    bullet_->fence.push_back(std::move(rb));
+    bullet_->fence_shapes.push_back(std::move(shape));
+  }
+}
+
+void BulletWorld::remove_fence() {
+  if (!bullet_) return;
+  for (auto& rb : bullet_->fence) world_->removeRigidBody(rb.get());
+  bullet_->fence.clear();
+  bullet_->fence_shapes.clear();
+}
+
+std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
+                                           std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<int> ids;
+  add_fence();
+  const Workspace& w = config_.workspace;
+  const int steps_between =
+      std::max(1, static_cast<int>(std::lround(config_.drop_interval_s / config_.step_s)));
+  for (const ObjectSpec& spec : specs) {
+    // Random orientation (Shoemake's uniform quaternion) and position over the box.
+    const double u1 = uniform01(rng), u2 = uniform01(rng), u3 = uniform01(rng);
+    const Eigen::Quaterniond q(
+        std::sqrt(u1) * std::cos(2 * M_PI * u3), std::sqrt(1 - u1) * std::sin(2 * M_PI * u2),
+        std::sqrt(1 - u1) * std::cos(2 * M_PI * u2), std::sqrt(u1) * std::sin(2 * M_PI * u3));
+    const int id = add_object(spec, Eigen::Isometry3d::Identity());
+    const double r = bodies_.at(id)->shape->bounding_radius_m;
+    const Eigen::Vector2d room =
+        (0.5 * w.size_xy_m - Eigen::Vector2d::Constant(0.6 * r)).cwiseMax(0.0);
+    // Best of 16 random spots: the one overlapping the objects already down the least
+    // (footprints as circles), so the box empties into a spread, not a tower.
+    Eigen::Vector2d xy = w.center_xy_m;
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 16; ++k) {
+      const double ux = uniform01(rng), uy = uniform01(rng);
+      const Eigen::Vector2d c(w.center_xy_m.x() + (2 * ux - 1) * room.x(),
+                              w.center_xy_m.y() + (2 * uy - 1) * room.y());
+      double overlap = 0.0;
+      for (int other : ids) {
+        const Body& b = *bodies_.at(other);
+        const btVector3 o = b.rigid->getWorldTransform().getOrigin();
+        const double d = (c - Eigen::Vector2d(o.x(), o.y())).norm();
+        overlap += std::max(0.0, 0.6 * (r + b.shape->bounding_radius_m) - d);
+      }
+      if (overlap < best) {
+        best = overlap;
+        xy = c;
+      }
+    }
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = q.normalized().toRotationMatrix();
+    T.translation() =
+        Eigen::Vector3d(xy.x(), xy.y(), config_.table_top_z_m + config_.drop_height_m + r);
+    perturb_object(id, T.translation(), Eigen::AngleAxisd(T.linear()));
+    ids.push_back(id);
+    for (int i = 0; i < steps_between; ++i) step();
+  }
+  settle(config_.settle_max_s);
+  remove_fence();
+  settle(1.0);
+  return ids;
+}
+
+bool BulletWorld::at_rest() const {
+  for (const auto& [id, b] : bodies_) {
+    const btRigidBody& rb = *b->rigid;
+    if (rb.getActivationState() == ISLAND_SLEEPING) continue;
+    if (rb.getLinearVelocity().length() > 0.005f || rb.getAngularVelocity().length() > 0.05f)
+      return false;
+  }
+  return true;
+}
+
+bool BulletWorld::settle(double max_s) {
+  const int max_steps = static_cast<int>(std::ceil(max_s / config_.step_s));
+  for (int i = 0; i < max_steps; ++i) {
+    step();
+    if (i % 8 == 7 && at_rest()) return true;
+  }
+  return at_rest();
+}
+
+void BulletWorld::begin_lift_test(const FingerBodies& fingers) {
+  lift_start_.clear();
+  lift_start_z_.clear();
+  if (fingers.left.empty()) throw InputError("lift test: no left finger bodies");
+  const btTransform T_finger = fingers.left.front()->getWorldTransform();
+  for (const auto& [id, b] : bodies_) {
+    lift_start_[id] = T_finger.inverse() * b->rigid->getWorldTransform();
+    lift_start_z_[id] = static_cast<double>(b->rigid->getWorldTransform().getOrigin().z());
+  }
+}
+
+LiftOutcome BulletWorld::end_lift_test(const FingerBodies& fingers,
+                                       const LiftTestOptions& options) const {
+  if (fingers.left.empty() || fingers.right.empty())
+    throw InputError("lift test: both fingers need at least one body");
+  struct Touch {
+    bool left = false, right = false, table = false;
+    double force_left = 0, force_right = 0;
+  };
+  std::map<int, Touch> touch;
+  auto in = [](const std::vector<const btCollisionObject*>& v, const btCollisionObject* o) {
+    return std::find(v.begin(), v.end(), o) != v.end();
+  };
+  const btDispatcher& d = *world_->getDispatcher();
+  const auto thresh = s(options.contact_distance_m);
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = const_cast<btDispatcher&>(d).getManifoldByIndexInternal(m);
+    const btCollisionObject* a = pm->getBody0();
+    const btCollisionObject* b = pm->getBody1();
+    for (int flip = 0; flip < 2; ++flip) {
+      if (flip == 1) std::swap(a, b);
+      const int id = object_id_of(a);
+      if (id < 0) continue;
+      bool touching = false;
+      double impulse = 0;
+      for (int k = 0; k < pm->getNumContacts(); ++k) {
+        const btManifoldPoint& pt = pm->getContactPoint(k);
+        if (pt.getDistance() <= thresh) {
+          touching = true;
+          impulse += static_cast<double>(pt.getAppliedImpulse());
+        }
+      }
+      if (!touching) continue;
+      Touch& t = touch[id];
+      if (in(fingers.left, b)) {
+        t.left = true;
+        t.force_left += impulse / config_.step_s;
+      } else if (in(fingers.right, b)) {
+        t.right = true;
+        t.force_right += impulse / config_.step_s;
+      } else if (b == bullet_->table.get()) {
+        t.table = true;
+      }
+    }
+  }
+  // Judge the object held by both fingers (largest grip), else one touching a finger.
+  int chosen = -1;
+  double best = -1;
+  for (const auto& [id, t] : touch) {
+    const double score = (t.left && t.right ? 1e9 : 0.0) + ((t.left || t.right) ? 1e6 : -1e12) +
+                         t.force_left + t.force_right;
+    if ((t.left || t.right) && score > best) {
+      best = score;
+      chosen = id;
+    }
+  }
+  LiftOutcome out;
+  if (chosen < 0) {
+    out.reason = "no object touches the fingers";
+    return out;
+  }
+  const Body& b = *bodies_.at(chosen);
+  const Touch& t = touch.at(chosen);
+  out.object_id = chosen;
+  out.object_name = b.name;
+  out.touches_left = t.left;
+  out.touches_right = t.right;
+  out.touches_table = t.table;
+  out.force_left_n = t.force_left;
+  out.force_right_n = t.force_right;
+  btVector3 lo, hi;
+  b.rigid->getAabb(lo, hi);
+  out.height_m = static_cast<double>(lo.z()) - config_.table_top_z_m;
+  const btTransform& T_now = b.rigid->getWorldTransform();
+  if (const auto it = lift_start_.find(chosen); it != lift_start_.end()) {
+    const btTransform T_fo = fingers.left.front()->getWorldTransform().inverse() * T_now;
+    out.slip_m = static_cast<double>((T_fo.getOrigin() - it->second.getOrigin()).length());
+    out.lift_m = static_cast<double>(T_now.getOrigin().z()) - lift_start_z_.at(chosen);
+  }
+  if (!(t.left && t.right)) {
+    out.reason = "object not held between both fingers";
+  } else if (t.table) {
+    out.reason = "object touches the table";
+  } else if (out.height_m < options.min_height_m) {
+    out.reason = "object not lifted off the table";
+  } else if (out.slip_m > options.max_slip_m) {
+    out.reason = "object slipped in the fingers";
+  } else {
+    out.success = true;
+    out.reason = "held";
+  }
+  return out;
+}
+
+std::uint64_t BulletWorld::state_hash() const {
+  Hasher h;
+  const double t = clock_.now_s();
+  h.bytes(&t, sizeof t);
+  const btCollisionObjectArray& objs = world_->getCollisionObjectArray();
+  for (int i = 0; i < objs.size(); ++i) {
+    const btCollisionObject* o = objs[i];
+    h.transform(o->getWorldTransform());
+    if (const btRigidBody* rb = btRigidBody::upcast(o)) {
+      h.vec(rb->getLinearVelocity());
+      h.vec(rb->getAngularVelocity());
+    }
+  }
+  for (int i = 0; i < world_->getNumMultibodies(); ++i) {
+    const btMultiBody* mb = world_->getMultiBody(i);
+    h.vec(mb->getBasePos());
+    h.vec(mb->getBaseVel());
+    h.vec(mb->getBaseOmega());
+    const btQuaternion& q = mb->getWorldToBaseRot();
+    for (int k = 0; k < 4; ++k) h.scalar(q[k]);
+    for (int l = 0; l < mb->getNumLinks(); ++l) {
+      const btMultibodyLink& link = mb->getLink(l);
+      const btScalar* qpos = mb->getJointPosMultiDof(l);
+      const btScalar* qvel = mb->getJointVelMultiDof(l);
+      for (int k = 0; k < link.m_posVarCount; ++k) h.scalar(qpos[k]);
+      for (int k = 0; k < link.m_dofCount; ++k) h.scalar(qvel[k]);
+    }
+  }
+  return h.h;
+}
+
+}  // namespace ggtwin::sim

@@ -1,0 +1,154 @@
+// Object manifests and meshes: clear errors (file, line, element) for bad input, and
+// the shared user meshes (skipped where the shared data folder is absent).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "ggtwin/error.h"
+#include "ggtwin/shared_data.h"
+#include "ggtwin/sim/bullet_world.h"
+#include "ggtwin/sim/mesh_io.h"
+#include "ggtwin/sim/object_manifest.h"
+#include "test_paths.h"
+
+namespace ggtwin::sim {
+namespace {
+
+std::string error_of(const std::string& yaml, const std::filesystem::path& base = {}) {
+  try {
+    (void)parse_object_manifest(yaml, "bad.yaml", base);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kHead = "set: test\nobjects:\n  - name: cube\n    mass_kg: 0.1\n";
+
+TEST(ManifestErrors, UnknownKeyNamesFileLineAndElement) {
+  const std::string e = error_of(std::string(kHead) + "    colour: red\n" +
+                                 "    parts:\n      - box: {size_m: [0.01, 0.01, 0.01]}\n");
+  EXPECT_NE(e.find("bad.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'colour'"), std::string::npos) << e;
+}
+
+TEST(ManifestErrors, MalformedNumberNamesTheElement) {
+  const std::string e = error_of(
+      "set: test\nobjects:\n  - name: cube\n    mass_kg: 0.1kg\n"
+      "    parts:\n      - box: {size_m: [0.01, 0.01, 0.01]}\n");
+  EXPECT_NE(e.find("bad.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("0.1kg"), std::string::npos) << e;
+  EXPECT_NE(e.find("mass_kg"), std::string::npos) << e;
+  const std::string e2 =
+      error_of(std::string(kHead) + "    parts:\n      - box: {size_m: [0.01, x, 0.01]}\n");
+  EXPECT_NE(e2.find("bad.yaml:6:"), std::string::npos) << e2;
+}
+
+TEST(ManifestErrors, MissingMeshNamesTheFileAndElement) {
+  const std::string e =
+      error_of(std::string(kHead) + "    parts:\n      - mesh: {file: no_such_mesh.obj}\n", "/tmp");
+  EXPECT_NE(e.find("bad.yaml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("mesh file not found: /tmp/no_such_mesh.obj"), std::string::npos) << e;
+  EXPECT_NE(e.find("objects"), std::string::npos) << e;
+}
+
+TEST(ManifestErrors, OtherMistakesAreRefused) {
+  EXPECT_NE(error_of(std::string(kHead) + "    parts: []\n").find("non-empty"), std::string::npos);
+  EXPECT_NE(error_of("set: t\nobjects:\n  - name: Cube\n    mass_kg: 1\n    parts:\n"
+                     "      - sphere: {radius_m: 0.01}\n")
+                .find("lower_snake_case"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kHead) + "    parts:\n      - cone: {radius_m: 0.01}\n")
+                .find("one shape key"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kHead) + "    parts:\n      - sphere: {radius_m: -1}\n")
+                .find("positive"),
+            std::string::npos);
+}
+
+TEST(MeshErrors, MalformedObjNamesFileAndLine) {
+  const auto dir = test::scratch_dir("sim_world_mesh");
+  { std::ofstream(dir / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n"; }
+  try {
+    (void)read_mesh(dir / "bad.obj");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.obj:3:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)read_mesh(dir / "missing.stl"), InputError);
+}
+
+TEST(Meshes, ObjAndStlReadersAgreeOnATetrahedron) {
+  const auto dir = test::scratch_dir("sim_world_tetra");
+  {
+    std::ofstream(dir / "t.obj") << "o a\nv 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\n"
+                                 << "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    std::ofstream stl(dir / "t.stl");
+    stl << "solid t\n";
+    const char* tris[4][3] = {{"0 0 0", "0 0.1 0", "0.1 0 0"},
+                              {"0 0 0", "0.1 0 0", "0 0 0.1"},
+                              {"0 0 0", "0 0 0.1", "0 0.1 0"},
+                              {"0.1 0 0", "0 0.1 0", "0 0 0.1"}};
+    for (auto& t : tris) {
+      stl << "facet normal 0 0 0\nouter loop\n";
+      for (auto* v : t) stl << "vertex " << v << "\n";
+      stl << "endloop\nendfacet\n";
+    }
+    stl << "endsolid t\n";
+  }
+  const TriangleMesh obj = read_mesh(dir / "t.obj"), stl = read_mesh(dir / "t.stl");
+  EXPECT_EQ(obj.vertices.size(), 4u);
+  EXPECT_EQ(obj.triangles.size(), 4u);
+  EXPECT_EQ(stl.triangles.size(), 4u);
+  ObjectSpec spec;
+  spec.name = "tetra";
+  ShapePart part;
+  part.kind = ShapePart::Kind::mesh;
+  part.mesh_file = dir / "t.stl";
+  spec.parts.push_back(part);
+  const auto shape = build_object_shape(spec);
+  EXPECT_EQ(shape->compound->getNumChildShapes(), 1);
+  // COM of a corner tetrahedron: (a/4, a/4, a/4).
+  EXPECT_NEAR(shape->T_object_com.getOrigin().x(), 0.025, 1e-4);
+}
+
+TEST(SharedMeshes, LoadAndSettleWhereTheSharedDataIsPresent) {
+  if (!std::filesystem::exists(shared_data_dir() / "objects_ocrtoc_ycb" / "mug" /
+                               "collision.obj") ||
+      !std::filesystem::exists(shared_data_dir() / "objects_dexnet_adversarial" / "pawn.obj") ||
+      !std::filesystem::exists(shared_data_dir() / "bullet3_pybullet_data" / "random_urdfs")) {
+    GTEST_SKIP() << "shared data not found under " << shared_data_dir()
+                 << " (set GGTWIN_SHARED_DATA); skipping the shared-mesh test";
+  }
+  const ObjectManifest m = load_object_manifest(std::filesystem::path(GGTWIN_SOURCE_DIR) /
+                                                "objects" / "shared_meshes.yaml");
+  ASSERT_EQ(m.objects.size(), 10u);
+  BulletWorld world;
+  const auto ids = world.drop_objects(m.objects, 11);
+  ASSERT_EQ(ids.size(), m.objects.size());
+  for (const SimObject& o : world.objects()) {
+    const Eigen::Vector3d p = o.T_base_object.translation();
+    EXPECT_LT(std::abs(p.z() - world.table_top_z_m()), 0.3) << o.name;
+  }
+  // The VHACD mug keeps its convex parts.
+  EXPECT_GT(build_object_shape(m.get("ycb_mug"))->compound->getNumChildShapes(), 10);
+}
+
+TEST(PluginParams, SelectObjectsBySetAndName) {
+  const Params p =
+      Params::from_yaml("object_sets: [household, adversarial]\nobjects: [mug, pawn]\n", "s.yaml");
+  const auto specs = BulletWorld::select_objects(p);
+  ASSERT_EQ(specs.size(), 2u);
+  EXPECT_EQ(specs[1].set, "adversarial");
+  const Params bad = Params::from_yaml("object_sets: [household]\nobjects: [unicorn]\n", "s.yaml");
+  try {
+    (void)BulletWorld::select_objects(bad);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:2:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unicorn"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace ggtwin::sim
