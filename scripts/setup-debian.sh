@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev libbullet-extras-dev liburdfdom-dev libtinyxml-dev libfcl-dev
-  libopencv-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  libopencv-dev libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   libdnnl-dev libhdf5-dev
 )
 

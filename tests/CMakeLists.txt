@@ -35,7 +35,8 @@ set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES TIMEOUT 300)
 # Simulation: world/objects/lift test, and robot (URDF, arm, gripper, FCL) suites.
 ggtwin_add_test_suite(sim_world_tests sim_world ggtwin::sim)
 ggtwin_add_test_suite(sim_robot_tests sim_robot ggtwin::sim)
-foreach(suite sim_world_tests sim_robot_tests)
+ggtwin_add_test_suite(sim_camera_tests sim_camera ggtwin::sim)
+foreach(suite sim_world_tests sim_robot_tests sim_camera_tests)
   if(TARGET ${suite})
     target_include_directories(${suite} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
     target_compile_definitions(${suite} PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}"

@@ -117,6 +117,7 @@ void add_bench_command(CLI::App& app, Runner& run) {
                    "Print {threads, network_ms_median, pipeline_ms_median, ...}");
   detect->callback([&run, a] { run = [a] { return run_bench_detect(*a); }; });
   add_bench_sim(bench, run);
+  add_bench_camera(bench, run);
 }
 
 }  // namespace ggtwin::cli

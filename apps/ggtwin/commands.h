@@ -15,5 +15,7 @@ void add_detect_command(CLI::App& app, Runner& run);
 void add_bench_command(CLI::App& app, Runner& run);
 // `bench sim`, registered on the `bench` sub-command by add_bench_command.
 void add_bench_sim(CLI::App* bench, Runner& run);
+// `bench camera`, likewise.
+void add_bench_camera(CLI::App* bench, Runner& run);
 
 }  // namespace ggtwin::cli

@@ -21,3 +21,9 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/objects/" DESTINATION "${CMAKE_INSTALL_
 # URDF checks (robot_model.cc) read the XML with TinyXML, the parser urdfdom itself uses.
 find_library(GGTWIN_TINYXML_LIBRARY tinyxml REQUIRED)
 target_link_libraries(ggtwin_sim PRIVATE ${GGTWIN_TINYXML_LIBRARY})
+# Depth rendering (render_egl.cc): OpenGL through EGL with no display (GLVND's
+# libOpenGL + libEGL; Mesa's llvmpipe where there is no GPU). Headers as SYSTEM.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(Threads REQUIRED)
+target_link_libraries(ggtwin_sim PRIVATE OpenGL::OpenGL OpenGL::EGL Threads::Threads)

@@ -7,19 +7,10 @@
 
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
+#include "ggtwin/transforms.h"
 #include "ggtwin/world.h"
 
 namespace {
-
-Eigen::Isometry3d pose_from(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  T.translation() = xyz;
-  return T;
-}
 
 Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
   const double n = v.norm();
@@ -40,14 +31,15 @@ class KinematicArm final : public ggtwin::Arm {
         p.get_vector_opt("start_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0, 0.4));
     const Eigen::Vector3d start_rpy =
         p.get_vector_opt("start_rpy_rad", 3).value_or(Eigen::Vector3d(M_PI, 0.0, 0.0));
-    T_base_tool_ = pose_from(start_xyz, start_rpy);
-    // Wrist camera (paper Sec. V-A): 80 mm above the closed fingertips, tilted 14 deg
-    // towards the gripper.
+    T_base_tool_ = ggtwin::pose_from_xyz_rpy(start_xyz, start_rpy);
+    // Wrist camera (paper Sec. V-A), as robots/mico_kg2.urdf's camera_optical_frame:
+    // 80 mm above the closed fingertips, 37.4 mm to the side (+y), tilted 14 deg about
+    // x so that the optical axis leans towards the gripper axis.
     const Eigen::Vector3d cam_xyz =
-        p.get_vector_opt("camera_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.02, -0.08));
+        p.get_vector_opt("camera_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0373992004, -0.08));
     const Eigen::Vector3d cam_rpy = p.get_vector_opt("camera_rpy_rad", 3)
-                                        .value_or(Eigen::Vector3d(-14.0 * M_PI / 180.0, 0.0, 0.0));
-    T_tool_camera_ = pose_from(cam_xyz, cam_rpy);
+                                        .value_or(Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0));
+    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(cam_xyz, cam_rpy);
     max_linear_mps_ = p.get_double("max_linear_mps", 0.25);
     max_angular_radps_ = p.get_double("max_angular_radps", 1.5);
     if (!(max_linear_mps_ > 0.0)) p.fail("max_linear_mps", "must be positive");

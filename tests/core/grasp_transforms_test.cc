@@ -90,3 +90,24 @@ TEST(GraspRoundTrip, WorldToImageToWorldIsIdentity) {
 
 }  // namespace
 }  // namespace ggtwin
+
+#include "ggtwin/transforms.h"
+
+namespace ggtwin {
+namespace {
+
+TEST(PoseFromXyzRpy, FollowsTheUrdfFixedAxisConvention) {
+  const Eigen::Isometry3d T = pose_from_xyz_rpy({1, 2, 3}, {0.1, -0.2, 0.3});
+  const Eigen::Matrix3d want = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                                   .toRotationMatrix();
+  EXPECT_TRUE(T.linear().isApprox(want, 1e-12));
+  EXPECT_EQ(T.translation(), Eigen::Vector3d(1, 2, 3));
+  // Roll alone turns y into z.
+  EXPECT_TRUE((pose_from_xyz_rpy({0, 0, 0}, {M_PI / 2, 0, 0}).linear() * Eigen::Vector3d::UnitY())
+                  .isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+}
+
+}  // namespace
+}  // namespace ggtwin

@@ -18,35 +18,12 @@ Eigen::Isometry3d top_down(const Eigen::Vector3d& xyz) {
   return T;
 }
 
-// IK from a few seeds; the best solution.
-Eigen::VectorXd reach(const RobotModel& m, const Eigen::Isometry3d& T, double* err) {
-  const int tool = m.link_index("tool_frame");
-  const auto dofs = m.chain_dofs(tool);
-  Eigen::VectorXd best;
-  double best_err = 1e9;
-  for (double q2 : {2.6, 3.2, 3.8}) {
-    for (double q3 : {1.0, 1.6, 4.7, 5.2}) {
-      for (double q5 : {0.5, 3.14, 5.5}) {
-        Eigen::VectorXd seed = Eigen::VectorXd::Zero(m.dof());
-        seed.head<6>() << 0.0, q2, q3, 4.0, q5, 0.0;
-        double e = 0;
-        const Eigen::VectorXd q = ggtwin::sim::solve_ik(m, tool, T, seed, dofs, 300, &e);
-        if (e < best_err) {
-          best_err = e;
-          best = q;
-        }
-      }
-    }
-  }
-  *err = best_err;
-  return best;
-}
-
 class ArmVelocityControl : public ::testing::Test {
  protected:
   void SetUp() override {
     double err = 1;
-    const Eigen::VectorXd q = reach(model, top_down(Eigen::Vector3d(0.40, 0.0, 0.30)), &err);
+    const Eigen::VectorXd q = ggtwin::sim::solve_ik_multistart(
+        model, tool, top_down(Eigen::Vector3d(0.40, 0.0, 0.30)), &err);
     ASSERT_LT(err, 1e-5);
     robot.set_positions(q);
   }
@@ -98,11 +75,18 @@ TEST_F(ArmVelocityControl, CommandedTwistMovesTheToolAsCommandedForOneSecond) {
   EXPECT_LE(worst, 1.05);  // joint velocity limits (5% for the solver's overshoot)
 }
 
-// DISABLED: known defect. Upward motion (against gravity) lags: 0.028 of 0.05 m in 1 s
-// with the joints far from their limits and at a fraction of their velocity limits,
-// while downward twists track within 10%. Suspect the motor impulse limit
-// (effort * dt) or the motor constraint's softness; to be fixed before sim_arm relies on it.
-TEST_F(ArmVelocityControl, DISABLED_TwistBeyondTheCartesianLimitIsClipped) {
+// Upward motion at the Cartesian limit once lagged (28 of 50 mm in 1 s). Causes: a
+// constant DLS damping (0.05) as large as the Jacobian's smallest singular value at
+// ordinary poses (now damping only near singularities), the pose correction clipped
+// away at the limit, the motors sagging against gravity in 50 Gauss-Seidel
+// iterations (now gravity feed-forward), and the fixture's pose (0.40, 0, 0.30) lying
+// at the edge of the Mico's top-down reach (5 cm higher is out of reach). So this
+// test starts from a well-conditioned pose.
+TEST_F(ArmVelocityControl, TwistBeyondTheCartesianLimitIsClipped) {
+  double err = 1;
+  robot.set_positions(ggtwin::sim::solve_ik_multistart(
+      model, tool, top_down(Eigen::Vector3d(0.30, 0.0, 0.20)), &err));
+  ASSERT_LT(err, 1e-5);
   ggtwin::sim::ArmControlLimits limits;
   limits.max_linear_mps = 0.05;
   ggtwin::sim::ArmVelocityController arm(robot, tool, limits);

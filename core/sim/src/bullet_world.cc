@@ -95,6 +95,12 @@ void BulletWorld::reset(const BulletWorldConfig& config) {
     throw InputError("step_s must be in (0, 0.01] s for stable grasps");
   if (config.solver_iterations < 1 || config.solver_iterations > 1000)
     throw InputError("solver_iterations must be in [1, 1000]");
+  // A robot (RobotMultiBody) holds references into the dynamics world: rebuilding it
+  // under a spawned robot would leave the robot dangling.
+  if (world_ != nullptr && world_->getNumMultibodies() > 0) {
+    throw InputError("cannot reset the world while " + std::to_string(world_->getNumMultibodies()) +
+                     " robot(s) are spawned in it; remove them first");
+  }
   remove_all_objects();
   remove_fence();
   if (bullet_ && bullet_->table) bullet_->world.removeRigidBody(bullet_->table.get());

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ggtwin/error.h"
+#include "ggtwin/transforms.h"
 
 #ifndef GGTWIN_SOURCE_OBJECTS_DIR
 #define GGTWIN_SOURCE_OBJECTS_DIR ""
@@ -18,16 +19,6 @@
 
 namespace ggtwin::sim {
 namespace {
-
-Eigen::Isometry3d pose_from(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  T.translation() = xyz;
-  return T;
-}
 
 double positive(const Params& p, const std::string& key) {
   const double v = p.get_double(key);
@@ -119,7 +110,7 @@ void add_part(const Params& p, std::vector<ShapePart>& out) {
            "ring, chain or mesh");
   const Eigen::Vector3d xyz = p.get_vector_opt("xyz_m", 3).value_or(Eigen::Vector3d::Zero());
   const Eigen::Vector3d rpy = p.get_vector_opt("rpy_rad", 3).value_or(Eigen::Vector3d::Zero());
-  const Eigen::Isometry3d T = pose_from(xyz, rpy);
+  const Eigen::Isometry3d T = pose_from_xyz_rpy(xyz, rpy);
   const Params s = p.child(kind);
   ShapePart part;
   part.T_object_part = T;

@@ -1,7 +1,9 @@
 #include "ggtwin/sim/robot_arm_control.h"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ggtwin::sim {
 namespace {
@@ -66,6 +68,57 @@ Eigen::VectorXd solve_ik(const RobotModel& model, int link, const Eigen::Isometr
   return q;
 }
 
+Eigen::VectorXd solve_ik_multistart(const RobotModel& model, int link,
+                                    const Eigen::Isometry3d& T_root_target, double* error_m,
+                                    const Eigen::VectorXd* q_hint) {
+  const std::vector<int> dofs = model.chain_dofs(link);
+  Eigen::VectorXd best = Eigen::VectorXd::Zero(model.dof());
+  double best_err = std::numeric_limits<double>::infinity();
+  double best_smin = -1.0;
+  constexpr double kSolved = 1e-6;
+  // The smallest singular value of the chain's Jacobian: among exact solutions, the
+  // best-conditioned one wins (room to move in every direction).
+  auto smin_of = [&](const Eigen::VectorXd& q) {
+    const Eigen::MatrixXd Jfull = model.jacobian(q, link);
+    Eigen::MatrixXd J(6, static_cast<int>(dofs.size()));
+    for (std::size_t k = 0; k < dofs.size(); ++k) J.col(static_cast<int>(k)) = Jfull.col(dofs[k]);
+    return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+  };
+  int solved = 0;
+  auto attempt = [&](const Eigen::VectorXd& seed) {
+    double e = 0;
+    const Eigen::VectorXd q = solve_ik(model, link, T_root_target, seed, dofs, 300, &e);
+    if (e < kSolved) {
+      ++solved;
+      const double sm = smin_of(q);
+      if (best_err >= kSolved || sm > best_smin) {
+        best_err = e;
+        best_smin = sm;
+        best = q;
+      }
+    } else if (e < best_err) {
+      best_err = e;
+      best = q;
+    }
+  };
+  if (q_hint != nullptr && q_hint->size() == model.dof()) attempt(*q_hint);
+  // Seeds over the shoulder, elbow and wrist configurations of a 6-dof arm (Mico
+  // actuator angles); other arms' dofs beyond six stay at zero.
+  for (double q2 : {2.6, 3.2, 3.8}) {
+    for (double q3 : {1.0, 1.6, 4.7, 5.2}) {
+      for (double q5 : {0.5, 3.14, 5.5}) {
+        if (solved >= 8) break;
+        Eigen::VectorXd seed = Eigen::VectorXd::Zero(model.dof());
+        const double grid[6] = {0.0, q2, q3, 4.0, q5, 0.0};
+        for (std::size_t k = 0; k < dofs.size() && k < 6; ++k) seed[dofs[k]] = grid[k];
+        attempt(seed);
+      }
+    }
+  }
+  if (error_m != nullptr) *error_m = best_err;
+  return best;
+}
+
 ArmVelocityController::ArmVelocityController(RobotMultiBody& robot, int tool_link,
                                              const ArmControlLimits& limits)
     : robot_(robot),
@@ -108,7 +161,14 @@ void ArmVelocityController::step(double dt_s) {
   const int n = static_cast<int>(dofs_.size());
   Eigen::MatrixXd J(6, n);
   for (int k = 0; k < n; ++k) J.col(k) = Jfull.col(dofs_[k]);
-  Eigen::VectorXd qd = damped_least_squares(J, v, limits_.damping);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const double s_min = svd.singularValues().minCoeff();
+  double lambda = 0.0;
+  if (s_min < limits_.singular_threshold) {
+    const double r = s_min / limits_.singular_threshold;
+    lambda = limits_.damping * std::sqrt(1.0 - r * r);
+  }
+  Eigen::VectorXd qd = damped_least_squares(J, v, std::max(lambda, 1e-6));
   // Keep the direction: scale all joints down together into their velocity limits.
   double scale = 1.0;
   for (int k = 0; k < n; ++k) {
@@ -125,6 +185,7 @@ void ArmVelocityController::step(double dt_s) {
     const double qk = q[dofs_[k]];
     qd[k] = std::clamp(qd[k], std::min(0.0, (lo - qk) / dt_s), std::max(0.0, (hi - qk) / dt_s));
   }
+  if (limits_.gravity_compensation) robot_.compensate_gravity();
   for (int k = 0; k < n; ++k) {
     const RobotJoint& j = model.dof_joint(dofs_[k]);
     robot_.set_motor(dofs_[k], qd[k], j.effort_limit * limits_.effort_scale, dt_s);

@@ -4,11 +4,13 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "ggtwin/error.h"
 #include "ggtwin/sim/mesh_io.h"
@@ -197,12 +199,24 @@ RobotMultiBody::RobotMultiBody(RobotModel model, btMultiBodyDynamicsWorld& world
         std::make_unique<btMultiBodyJointMotor>(multibody_.get(), bl, btScalar(0), btScalar(0));
     world_.addMultiBodyConstraint(motor.get());
     motors_.push_back(std::move(motor));
+    // Position limits, enforced by Bullet (the controllers also keep clear of them).
+    const RobotJoint& j = model_.dof_joint(d);
+    std::unique_ptr<btMultiBodyJointLimitConstraint> limit;
+    if (j.type != RobotJoint::Type::continuous && std::isfinite(j.lower) &&
+        std::isfinite(j.upper)) {
+      limit = std::make_unique<btMultiBodyJointLimitConstraint>(
+          multibody_.get(), bl, static_cast<btScalar>(j.lower), static_cast<btScalar>(j.upper));
+      world_.addMultiBodyConstraint(limit.get());
+    }
+    limits_.push_back(std::move(limit));
   }
   set_positions(Eigen::VectorXd::Zero(model_.dof()));
 }
 
 RobotMultiBody::~RobotMultiBody() {
   for (auto& m : motors_) world_.removeMultiBodyConstraint(m.get());
+  for (auto& l : limits_)
+    if (l) world_.removeMultiBodyConstraint(l.get());
   for (auto& c : colliders_)
     if (c) world_.removeCollisionObject(c.get());
   world_.removeMultiBody(multibody_.get());
@@ -240,6 +254,28 @@ void RobotMultiBody::set_motor(int dof, double velocity, double max_effort, doub
   btMultiBodyJointMotor& m = *motors_.at(static_cast<std::size_t>(dof));
   m.setVelocityTarget(static_cast<btScalar>(velocity));
   m.setMaxAppliedImpulse(static_cast<btScalar>(max_effort * dt_s));
+}
+
+Eigen::VectorXd RobotMultiBody::gravity_torques(const Eigen::VectorXd& q) const {
+  const btVector3 g = world_.getGravity();
+  const Eigen::Vector3d g_root =
+      T_world_base_.linear().transpose() * Eigen::Vector3d(g.x(), g.y(), g.z());
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(model_.dof());
+  const auto& links = model_.links();
+  for (std::size_t l = 1; l < links.size(); ++l) {
+    if (links[l].mass_kg <= 0.0) continue;
+    const Eigen::MatrixXd J = model_.jacobian(q, static_cast<int>(l), links[l].com_m);
+    tau += J.topRows<3>().transpose() * (links[l].mass_kg * g_root);
+  }
+  return tau;
+}
+
+void RobotMultiBody::compensate_gravity() {
+  const Eigen::VectorXd tau = gravity_torques(positions());
+  for (int d = 0; d < model_.dof(); ++d) {
+    const int bl = link_body_[model_.dof_joint(d).child_link] - 1;
+    multibody_->addJointTorque(bl, static_cast<btScalar>(-tau[d]));
+  }
 }
 
 Eigen::Isometry3d RobotMultiBody::T_world_link(int link) const {

@@ -48,7 +48,8 @@ class BulletWorld : public PhysicsWorld {
   // (default: the scenario seed). Rebuilds the world and drops the objects.
   void configure(const PluginContext& context) override;
   void cleanup() override;
-  // Rebuilds an empty world (table only) with `config`; participants stay.
+  // Rebuilds an empty world (table only) with `config`; participants stay. Refused
+  // (InputError) while a robot (btMultiBody) is in the world: it would dangle.
   void reset(const BulletWorldConfig& config);
   [[nodiscard]] const BulletWorldConfig& config() const { return config_; }
 

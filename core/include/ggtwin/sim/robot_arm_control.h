@@ -16,14 +16,34 @@ namespace ggtwin::sim {
 struct ArmControlLimits {
   double max_linear_mps = 0.25;    // tool speed (paper's controller: <= 0.25 m/s)
   double max_angular_radps = 1.5;  // tool rotation rate
-  double damping = 0.05;           // DLS damping lambda (m or rad)
+  // DLS damping lambda (m or rad), applied only near singularities: lambda^2 =
+  // damping^2 (1 - (s/singular_threshold)^2) while the Jacobian's smallest singular
+  // value s is below singular_threshold, else 0 (Nakamura-Maciejewski). A constant
+  // lambda of 0.05 against the Mico's s of ~0.045 at ordinary poses (metres and
+  // radians mixed) cut upward motion to ~70% and drifted it sideways.
+  double damping = 0.05;
+  double singular_threshold = 0.02;
   double joint_limit_margin_rad = 0.02;
   double effort_scale = 1.0;  // motor limit = URDF effort * scale
   // The controller integrates the commanded twist into a reference pose and adds
   // pose_gain * (reference - actual) so that gravity sag and solver drift do not
   // accumulate (1/s). 0 disables the correction.
   double pose_gain_per_s = 10.0;
+  // Feed-forward gravity torques on every joint each step (RobotMultiBody::
+  // compensate_gravity): without them the motors, solved iteratively, sag against
+  // gravity and upward motion lags (28 of 50 mm in 1 s).
+  bool gravity_compensation = true;
 };
+
+// solve_ik from a grid of seeds over the Mico's arm joints (plus q_hint first, when
+// given, size dof()). Of the exact solutions (error < 1e-6) the best-conditioned one
+// (largest smallest singular value of the Jacobian), else the lowest error; *error_m
+// as in solve_ik. (The Mico's top-down reach is short: about 0.15-0.45 m from the base
+// at table height, and the tool no higher than ~0.35 m.)
+Eigen::VectorXd solve_ik_multistart(const RobotModel& model, int link,
+                                    const Eigen::Isometry3d& T_root_target,
+                                    double* error_m = nullptr,
+                                    const Eigen::VectorXd* q_hint = nullptr);
 
 // Joint velocities qd minimising |J qd - v|^2 + lambda^2 |qd|^2.
 Eigen::VectorXd damped_least_squares(const Eigen::MatrixXd& J, const Eigen::VectorXd& v,

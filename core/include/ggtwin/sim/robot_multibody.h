@@ -1,7 +1,14 @@
 // One robot (a RobotModel) spawned as a btMultiBody into a btMultiBodyDynamicsWorld.
 // Links joined by fixed joints are merged into one Bullet body (masses, inertias and
 // collision shapes combined), so the multibody has one link per moving joint. Each
-// dof gets a velocity motor (btMultiBodyJointMotor) with a force/torque limit.
+// dof gets a velocity motor (btMultiBodyJointMotor) with a force/torque limit, and
+// every limited revolute/prismatic dof a btMultiBodyJointLimitConstraint.
+//
+// Bullet solves the motors (coupled through the chain) with projected Gauss-Seidel in
+// the world's solver iterations; against gravity 50 iterations leave a steady residual
+// (wrist joints drifting at ~0.04 rad/s while commanded to hold). compensate_gravity()
+// adds the gravity torques as feed-forward, as the Mico's own controller does, so the
+// motors only correct the small remainder.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -12,6 +19,7 @@
 
 class btMultiBody;
 class btMultiBodyDynamicsWorld;
+class btMultiBodyJointLimitConstraint;
 class btMultiBodyJointMotor;
 class btMultiBodyLinkCollider;
 class btCollisionObject;
@@ -46,6 +54,15 @@ class RobotMultiBody {
   // Velocity target for `dof`, reached with at most `max_effort` (N or Nm) each step of
   // `dt_s` (the motor's impulse limit is max_effort * dt_s).
   void set_motor(int dof, double velocity, double max_effort, double dt_s);
+  // Adds, for the next physics step only, the joint torques/forces that hold every
+  // link's weight at the current joint positions (the world's gravity).
+  void compensate_gravity();
+  // The joint torques/forces (size dof) gravity exerts at q, for the world's gravity.
+  [[nodiscard]] Eigen::VectorXd gravity_torques(const Eigen::VectorXd& q) const;
+  // Whether `dof` has a Bullet joint limit constraint.
+  [[nodiscard]] bool has_limit(int dof) const {
+    return limits_.at(static_cast<std::size_t>(dof)) != nullptr;
+  }
 
   // Link pose in the world from the current joint positions (model kinematics).
   [[nodiscard]] Eigen::Isometry3d T_world_link(int link) const;
@@ -69,7 +86,8 @@ class RobotMultiBody {
   std::vector<Body> bodies_;
   std::vector<int> link_body_;                  // model link -> body (0 = base)
   std::vector<Eigen::Isometry3d> T_head_link_;  // model link in its body's head link
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors_;  // per dof
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors_;            // per dof
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;  // per dof (may be null)
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;  // per body (may be null)
 };

@@ -1,0 +1,170 @@
+// Arm "sim_arm": the Kinova Mico of robots/mico_kg2.urdf as a Bullet multibody in the
+// sim_world. It spawns the robot (registered with the world under `robot_name`, so
+// sim_gripper drives the same instance's fingers), places the tool at a start pose by
+// IK, and on every world step turns the commanded Cartesian twist into joint velocity
+// motor targets (ggtwin::sim::ArmVelocityController: damped least squares, velocity
+// and position limits, gravity feed-forward). Poses come from the model's kinematics
+// at Bullet's joint positions; the base frame is the world frame.
+//
+// The Mico's top-down reach is short (tool pointing down: about 0.15-0.45 m from the
+// robot base at table height, no higher than ~0.35 m), so the robot base defaults to
+// (0.15, 0, 0): the world's default workspace centre (0.45, 0) is then 0.30 m in front
+// of it, where the arm is well conditioned. Start pose default: (0.45, 0, 0.30).
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "ggtwin/arm.h"
+#include "ggtwin/error.h"
+#include "ggtwin/sim/physics_world.h"
+#include "ggtwin/sim/robot_arm_control.h"
+#include "ggtwin/sim/robot_registry.h"
+
+namespace {
+
+using ggtwin::sim::PhysicsWorld;
+
+std::filesystem::path default_urdf() {
+  const std::filesystem::path source =
+      std::filesystem::path(GGTWIN_SOURCE_ROBOTS_DIR) / "mico_kg2.urdf";
+  if (std::filesystem::exists(source)) return source;
+  return std::filesystem::path(GGTWIN_INSTALL_ROBOTS_DIR) / "mico_kg2.urdf";
+}
+
+// Tool frame looking straight down (z along -z of the world), closing direction x at
+// `yaw` about the vertical.
+Eigen::Isometry3d top_down(const Eigen::Vector3d& xyz, double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = xyz;
+  return T;
+}
+
+class SimArm final : public ggtwin::Arm {
+ public:
+  ~SimArm() override { release(); }
+
+  void configure(const ggtwin::PluginContext& ctx) override {
+    const auto& p = ctx.params;
+    auto* world = dynamic_cast<PhysicsWorld*>(ctx.world);
+    if (world == nullptr) {
+      throw ggtwin::ConfigError(
+          p.mark().str() + ": sim_arm (role '" + ctx.role + "') needs a physics world such as " +
+          (ctx.world == nullptr ? "sim_world, and the scenario has no world role"
+                                : "sim_world; the world role's plugin is not one"));
+    }
+    const std::filesystem::path urdf = p.get_path("urdf", default_urdf());
+    robot_name_ = p.get_string("robot_name", "mico");
+    ggtwin::sim::RobotSpawnOptions spawn;
+    const Eigen::Vector3d base_xyz =
+        p.get_vector_opt("base_xyz_m", 3).value_or(Eigen::Vector3d(0.15, 0.0, 0.0));
+    const double base_yaw = p.get_double("base_yaw_rad", 0.0);
+    spawn.T_world_base.linear() =
+        Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    spawn.T_world_base.translation() = base_xyz;
+    spawn.friction = p.get_double("link_friction", spawn.friction);
+    const Eigen::Vector3d start_xyz =
+        p.get_vector_opt("start_xyz_m", 3).value_or(Eigen::Vector3d(0.45, 0.0, 0.30));
+    const double start_yaw = p.get_double("start_yaw_rad", 0.0);
+    ggtwin::sim::ArmControlLimits limits;
+    limits.max_linear_mps = p.get_double("max_linear_mps", limits.max_linear_mps);
+    limits.max_angular_radps = p.get_double("max_angular_radps", limits.max_angular_radps);
+    limits.damping = p.get_double("damping", limits.damping);
+    limits.pose_gain_per_s = p.get_double("pose_gain_per_s", limits.pose_gain_per_s);
+    limits.gravity_compensation = p.get_bool("gravity_compensation", true);
+    if (!(limits.max_linear_mps > 0.0)) p.fail("max_linear_mps", "must be positive");
+    if (!(limits.max_angular_radps > 0.0)) p.fail("max_angular_radps", "must be positive");
+    if (!(limits.damping >= 0.0)) p.fail("damping", "must not be negative");
+    if (!(limits.pose_gain_per_s >= 0.0)) p.fail("pose_gain_per_s", "must not be negative");
+    const std::string tool_link = p.get_string("tool_link", "tool_frame");
+    const std::string camera_link = p.get_string("camera_link", "camera_optical_frame");
+
+    ggtwin::sim::RobotModel model = [&] {
+      try {
+        return ggtwin::sim::RobotModel::from_urdf_file(urdf);
+      } catch (const ggtwin::InputError& e) {
+        p.fail("urdf", e.what());
+      }
+    }();
+    try {
+      tool_ = model.link_index(tool_link);
+    } catch (const ggtwin::InputError& e) {
+      p.fail("tool_link", e.what());
+    }
+    try {
+      camera_ = model.link_index(camera_link);
+    } catch (const ggtwin::InputError& e) {
+      p.fail("camera_link", e.what());
+    }
+    // The start pose, by IK from several seeds.
+    const Eigen::Isometry3d T_base_start =
+        spawn.T_world_base.inverse() * top_down(start_xyz, start_yaw);
+    double err = 0;
+    const Eigen::VectorXd q = ggtwin::sim::solve_ik_multistart(model, tool_, T_base_start, &err);
+    if (err > 1e-4) {
+      p.fail("start_xyz_m", "start tool pose out of reach of '" + model.name() + "' (IK error " +
+                                std::to_string(err * 1000.0) + " mm)");
+    }
+    try {
+      robot_ = ggtwin::sim::RobotRegistry::spawn(*world, robot_name_, std::move(model), spawn);
+    } catch (const ggtwin::InputError& e) {
+      p.fail("robot_name", e.what());
+    }
+    world_ = world;
+    robot_->set_positions(q);
+    controller_ = std::make_unique<ggtwin::sim::ArmVelocityController>(*robot_, tool_, limits);
+    participant_ = world_->add_participant("sim_arm", [this](double dt) {
+      std::lock_guard lock(mutex_);
+      controller_->step(dt);
+    });
+  }
+  void deactivate() override { stop(); }
+  void cleanup() override { release(); }
+
+  [[nodiscard]] Eigen::Isometry3d T_base_tool() const override {
+    std::lock_guard lock(mutex_);
+    return robot_->T_world_link(tool_);
+  }
+  [[nodiscard]] Eigen::Isometry3d T_base_camera() const override {
+    std::lock_guard lock(mutex_);
+    return robot_->T_world_link(camera_);
+  }
+  void command_twist(const ggtwin::Twist& v_base_tool) override {
+    std::lock_guard lock(mutex_);
+    controller_->command(v_base_tool);
+  }
+  void stop() override {
+    std::lock_guard lock(mutex_);
+    if (controller_) controller_->stop();
+  }
+
+ private:
+  void release() {
+    if (world_ == nullptr) return;
+    world_->remove_participant(participant_);
+    controller_.reset();
+    robot_.reset();
+    ggtwin::sim::RobotRegistry::remove(*world_, robot_name_);
+    world_ = nullptr;
+  }
+
+  mutable std::mutex mutex_;
+  PhysicsWorld* world_ = nullptr;
+  std::string robot_name_;
+  std::shared_ptr<ggtwin::sim::RobotMultiBody> robot_;
+  std::unique_ptr<ggtwin::sim::ArmVelocityController> controller_;
+  int tool_ = 0, camera_ = 0;
+  int participant_ = 0;
+};
+
+}  // namespace
+
+GGTWIN_REGISTER_PLUGIN(SimArm, "sim_arm", "arm",
+                       "Kinova Mico (URDF) in the Bullet sim_world: Cartesian velocity control by "
+                       "damped least squares, gravity feed-forward, wrist camera pose")

@@ -1,0 +1,190 @@
+// Gripper "sim_gripper": the KG-2 fingers of the robot sim_arm spawned (found in the
+// world's RobotRegistry by `robot`; configure the arm first). Each finger is a
+// prismatic joint driven by a velocity motor whose impulse per step is force_limit * dt,
+// so a closing finger stalls on an object at the force limit; width = q1 + q2.
+// Contact and grip force come from the contact manifolds of the finger colliders
+// (the previous physics step).
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "ggtwin/error.h"
+#include "ggtwin/gripper.h"
+#include "ggtwin/sim/physics_world.h"
+#include "ggtwin/sim/robot_registry.h"
+
+namespace {
+
+using ggtwin::sim::PhysicsWorld;
+
+class SimGripper final : public ggtwin::Gripper {
+ public:
+  ~SimGripper() override { release(); }
+
+  void configure(const ggtwin::PluginContext& ctx) override {
+    const auto& p = ctx.params;
+    auto* world = dynamic_cast<PhysicsWorld*>(ctx.world);
+    if (world == nullptr) {
+      throw ggtwin::ConfigError(p.mark().str() + ": sim_gripper (role '" + ctx.role +
+                                "') needs a physics world such as " +
+                                (ctx.world == nullptr
+                                     ? "sim_world, and the scenario has no world role"
+                                     : "sim_world; the world role's plugin is not one"));
+    }
+    const std::string robot_name = p.get_string("robot", "mico");
+    robot_ = ggtwin::sim::RobotRegistry::find(*world, robot_name);
+    if (!robot_) {
+      throw ggtwin::ConfigError(p.mark().str() + ": sim_gripper (role '" + ctx.role +
+                                "') found no robot '" + robot_name +
+                                "' in the world: the arm role must be sim_arm (it spawns it)");
+    }
+    const auto& model = robot_->model();
+    const std::string left = p.get_string("left_finger_joint", "finger_joint_1");
+    const std::string right = p.get_string("right_finger_joint", "finger_joint_2");
+    for (int k = 0; k < 2; ++k) {
+      const std::string& name = k == 0 ? left : right;
+      int j = -1;
+      try {
+        j = model.joint_index(name);
+      } catch (const ggtwin::InputError& e) {
+        p.fail(k == 0 ? "left_finger_joint" : "right_finger_joint", e.what());
+      }
+      dof_[k] = model.joints()[static_cast<std::size_t>(j)].dof;
+      link_[k] = model.joints()[static_cast<std::size_t>(j)].child_link;
+      if (dof_[k] < 0)
+        p.fail(k == 0 ? "left_finger_joint" : "right_finger_joint", "not a moving joint");
+    }
+    const auto& jl = model.dof_joint(dof_[0]);
+    const auto& jr = model.dof_joint(dof_[1]);
+    const double mechanical_max = std::min(jl.upper, jr.upper) * 2.0;
+    max_width_m_ = p.get_double("max_width_m", 0.07);  // paper: opening limited to ~70 mm
+    if (!(max_width_m_ > 0.0 && max_width_m_ <= mechanical_max + 1e-12))
+      p.fail("max_width_m", "must be in (0, " + std::to_string(mechanical_max) + "] m");
+    max_rate_mps_ =
+        p.get_double("max_rate_mps", std::min(0.1, jl.velocity_limit + jr.velocity_limit));
+    if (!(max_rate_mps_ > 0.0)) p.fail("max_rate_mps", "must be positive");
+    max_force_n_ = std::min(jl.effort_limit, jr.effort_limit);
+    force_n_ = p.get_double("force_limit_n", std::min(20.0, max_force_n_));
+    if (!(force_n_ > 0.0 && force_n_ <= max_force_n_))
+      p.fail("force_limit_n", "must be in (0, " + std::to_string(max_force_n_) + "] N");
+    gain_per_s_ = p.get_double("width_gain_per_s", 20.0);
+    if (!(gain_per_s_ > 0.0)) p.fail("width_gain_per_s", "must be positive");
+    contact_distance_m_ = p.get_double("contact_distance_m", 0.002);
+    const double friction = p.get_double("finger_friction", 1.0);
+    if (!(friction >= 0.0)) p.fail("finger_friction", "must not be negative");
+    const double start = p.get_double("start_width_m", max_width_m_);
+    if (start < 0.0 || start > max_width_m_) p.fail("start_width_m", "must be in [0, max_width_m]");
+    for (int k = 0; k < 2; ++k) robot_->set_link_friction(link_[k], friction);
+    Eigen::VectorXd q = robot_->positions();
+    q[dof_[0]] = q[dof_[1]] = 0.5 * start;
+    robot_->set_positions(q);
+    target_m_ = start;
+    world_ = world;
+    participant_ = world_->add_participant("sim_gripper", [this](double dt) { step(dt); });
+  }
+  void cleanup() override { release(); }
+  void deactivate() override {
+    std::lock_guard lock(mutex_);
+    velocity_mode_ = true;
+    rate_mps_ = 0.0;
+  }
+
+  [[nodiscard]] ggtwin::GripperState state() const override {
+    std::lock_guard lock(mutex_);
+    ggtwin::GripperState s;
+    if (!robot_) return s;
+    const Eigen::VectorXd q = robot_->positions();
+    s.width_m = q[dof_[0]] + q[dof_[1]];
+    s.max_width_m = max_width_m_;
+    s.in_contact = contact_[0] || contact_[1];
+    s.grip_force_n = 0.5 * (force_[0] + force_[1]);
+    return s;
+  }
+  void command_velocity(double rate_mps) override {
+    std::lock_guard lock(mutex_);
+    velocity_mode_ = true;
+    rate_mps_ = std::clamp(rate_mps, -max_rate_mps_, max_rate_mps_);
+  }
+  void command_width(double width_m, double force_limit_n) override {
+    std::lock_guard lock(mutex_);
+    velocity_mode_ = false;
+    target_m_ = std::clamp(width_m, 0.0, max_width_m_);
+    if (force_limit_n > 0.0) force_n_ = std::min(force_limit_n, max_force_n_);
+  }
+
+ private:
+  void step(double dt_s) {
+    std::lock_guard lock(mutex_);
+    sense(dt_s);
+    const Eigen::VectorXd q = robot_->positions();
+    const double half_max = 0.5 * max_width_m_, half_rate = 0.5 * max_rate_mps_;
+    for (int k = 0; k < 2; ++k) {
+      const double qk = q[dof_[k]];
+      double v = velocity_mode_ ? 0.5 * rate_mps_ : gain_per_s_ * (0.5 * target_m_ - qk);
+      v = std::clamp(v, -half_rate, half_rate);
+      if (qk >= half_max && v > 0.0) v = std::min(v, (half_max - qk) / dt_s);  // soft max opening
+      if (qk <= 0.0 && v < 0.0) v = 0.0;
+      robot_->set_motor(dof_[k], v, force_n_, dt_s);
+    }
+  }
+  // Contacts of each finger's collider with anything but the robot itself.
+  void sense(double dt_s) {
+    const btCollisionObject* finger[2] = {robot_->collider(link_[0]), robot_->collider(link_[1])};
+    contact_[0] = contact_[1] = false;
+    force_[0] = force_[1] = 0.0;
+    btDispatcher& d = *world_->dynamics().getDispatcher();
+    const btMultiBody* self = &robot_->multibody();
+    auto is_self = [self](const btCollisionObject* o) {
+      const auto* c = btMultiBodyLinkCollider::upcast(o);
+      return c != nullptr && c->m_multiBody == self;
+    };
+    for (int m = 0; m < d.getNumManifolds(); ++m) {
+      const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+      for (int k = 0; k < 2; ++k) {
+        const btCollisionObject* other = nullptr;
+        if (pm->getBody0() == finger[k])
+          other = pm->getBody1();
+        else if (pm->getBody1() == finger[k])
+          other = pm->getBody0();
+        if (other == nullptr || is_self(other)) continue;
+        for (int c = 0; c < pm->getNumContacts(); ++c) {
+          const btManifoldPoint& pt = pm->getContactPoint(c);
+          if (pt.getDistance() > static_cast<btScalar>(contact_distance_m_)) continue;
+          contact_[k] = true;
+          force_[k] += static_cast<double>(pt.getAppliedImpulse()) / dt_s;
+        }
+      }
+    }
+  }
+  void release() {
+    if (world_ == nullptr) return;
+    world_->remove_participant(participant_);
+    world_ = nullptr;
+    robot_.reset();
+  }
+
+  mutable std::mutex mutex_;
+  PhysicsWorld* world_ = nullptr;
+  std::shared_ptr<ggtwin::sim::RobotMultiBody> robot_;
+  int dof_[2] = {0, 0}, link_[2] = {0, 0};
+  double max_width_m_ = 0.07, max_rate_mps_ = 0.1, max_force_n_ = 40.0, force_n_ = 20.0;
+  double gain_per_s_ = 20.0, contact_distance_m_ = 0.002;
+  double target_m_ = 0.07, rate_mps_ = 0.0;
+  bool velocity_mode_ = false;
+  bool contact_[2] = {false, false};
+  double force_[2] = {0.0, 0.0};
+  int participant_ = 0;
+};
+
+}  // namespace
+
+GGTWIN_REGISTER_PLUGIN(SimGripper, "sim_gripper", "gripper",
+                       "KG-2 fingers of the sim_arm robot in sim_world: force-limited finger "
+                       "motors, width, contact and grip force from Bullet contacts")

@@ -1,0 +1,250 @@
+// The sim_arm and sim_gripper plugins through the real plugin loader, in a sim_world
+// Rig built from a scenario: Cartesian twist tracking, the wrist camera pose, the
+// gripper closing to a width and stalling on an object with contact, a scripted
+// top-down grasp that lifts a box (the world's lift test), the same grasp 10 mm too
+// high over a thin object failing, and the refusal of a non-physics world.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "ggtwin/error.h"
+#include "ggtwin/plugin_registry.h"
+#include "ggtwin/rig.h"
+#include "ggtwin/scenario.h"
+#include "ggtwin/sim/bullet_world.h"
+#include "ggtwin/sim/robot_registry.h"
+
+namespace {
+
+using ggtwin::sim::PhysicsWorld;
+
+const ggtwin::PluginRegistry& plugins() {
+  static const ggtwin::PluginRegistry r = ggtwin::PluginRegistry::discover();
+  return r;
+}
+
+ggtwin::sim::ObjectSpec box(const Eigen::Vector3d& size_m, double mass_kg) {
+  ggtwin::sim::ObjectSpec o;
+  o.name = "test_box";
+  o.mass_kg = mass_kg;
+  o.friction = 0.9;
+  ggtwin::sim::ShapePart p;
+  p.kind = ggtwin::sim::ShapePart::Kind::box;
+  p.size_m = size_m;
+  o.parts.push_back(p);
+  return o;
+}
+
+// A sim_world (no objects) with sim_arm and sim_gripper; the tool starts top-down at
+// `start` (world frame), fingers open 70 mm.
+class SimRig {
+ public:
+  explicit SimRig(const Eigen::Vector3d& start, const std::string& extra_arm = "")
+      : scenario_(ggtwin::parse_scenario("protocol: {kind: smoke}\n"
+                                         "world: {plugin: sim_world, placement: none}\n"
+                                         "arm: {plugin: sim_arm, start_xyz_m: [" +
+                                             std::to_string(start.x()) + ", " +
+                                             std::to_string(start.y()) + ", " +
+                                             std::to_string(start.z()) + "]" + extra_arm +
+                                             "}\n"
+                                             "gripper: sim_gripper\n",
+                                         "sim_rig.yaml")),
+        rig_(std::make_unique<ggtwin::Rig>(scenario_, plugins(), 1)) {}
+  ggtwin::Rig& rig() { return *rig_; }
+  PhysicsWorld& world() { return *dynamic_cast<PhysicsWorld*>(rig_->world()); }
+  void run(double seconds) {
+    const int n = static_cast<int>(std::lround(seconds / world().step_s()));
+    for (int i = 0; i < n; ++i) world().step();
+  }
+  // Moves the tool straight at `speed` to height z (world frame); returns the final z.
+  double move_to_z(double z, double speed) {
+    auto& arm = rig_->arm();
+    for (int i = 0; i < 5000; ++i) {
+      const double dz = z - arm.T_base_tool().translation().z();
+      if (std::abs(dz) < 5e-4) break;
+      ggtwin::Twist v = ggtwin::Twist::zero();
+      v.linear_mps.z() = std::clamp(4.0 * dz, -speed, speed);
+      arm.command_twist(v);
+      world().step();
+    }
+    arm.stop();
+    return arm.T_base_tool().translation().z();
+  }
+  ggtwin::sim::FingerBodies fingers() {
+    return ggtwin::sim::finger_bodies(*ggtwin::sim::RobotRegistry::find(world(), "mico"));
+  }
+
+ private:
+  ggtwin::Scenario scenario_;
+  std::unique_ptr<ggtwin::Rig> rig_;
+};
+
+TEST(SimArm, TracksACartesianTwistAndCarriesTheWristCamera) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20));
+  auto& arm = s.rig().arm();
+  const Eigen::Isometry3d T0 = arm.T_base_tool();
+  EXPECT_LT((T0.translation() - Eigen::Vector3d(0.45, 0.0, 0.20)).norm(), 1e-4);
+  EXPECT_LT((T0.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-4);
+  // Camera: 80 mm above the fingertips, tilted towards the gripper axis.
+  const Eigen::Isometry3d T_tool_cam = T0.inverse() * arm.T_base_camera();
+  EXPECT_NEAR(T_tool_cam.translation().z(), -0.08, 1e-6);
+  EXPECT_LT(T_tool_cam.translation().y() * T_tool_cam.linear().col(2).y(), 0.0);
+  ggtwin::Twist v = ggtwin::Twist::zero();
+  v.linear_mps = Eigen::Vector3d(0.03, 0.02, -0.04);
+  v.angular_radps = Eigen::Vector3d(0, 0, 0.2);
+  arm.command_twist(v);
+  s.run(1.0);
+  arm.stop();
+  const Eigen::Isometry3d T1 = arm.T_base_tool();
+  const Eigen::Vector3d moved = T1.translation() - T0.translation();
+  EXPECT_LT((moved - v.linear_mps).norm(), 0.1 * v.linear_mps.norm()) << moved.transpose();
+  const Eigen::AngleAxisd turn(T1.linear() * T0.linear().transpose());
+  EXPECT_NEAR((turn.angle() * turn.axis()).z(), 0.2, 0.02);
+  // Stop holds the pose.
+  s.run(0.5);
+  EXPECT_LT((arm.T_base_tool().translation() - T1.translation()).norm(), 0.003);
+}
+
+TEST(SimArm, SpeedIsClippedToTheLimit) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.15), ", max_linear_mps: 0.05");
+  auto& arm = s.rig().arm();
+  const Eigen::Vector3d p0 = arm.T_base_tool().translation();
+  ggtwin::Twist v = ggtwin::Twist::zero();
+  v.linear_mps = Eigen::Vector3d(0, 0, 1.0);
+  arm.command_twist(v);
+  s.run(1.0);
+  const Eigen::Vector3d moved = arm.T_base_tool().translation() - p0;
+  EXPECT_NEAR(moved.z(), 0.05, 0.006);
+  EXPECT_LT(moved.head<2>().norm(), 0.005);
+}
+
+TEST(SimArm, RefusesAWorldWithoutPhysicsNamingTheRole) {
+  const ggtwin::Scenario sc = ggtwin::parse_scenario(
+      "protocol: {kind: smoke}\nworld: kinematic_world\narm: sim_arm\n", "no_physics.yaml");
+  try {
+    ggtwin::Rig rig(sc, plugins(), 1);
+    FAIL() << "sim_arm accepted a kinematic world";
+  } catch (const ggtwin::ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("sim_arm"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("role 'arm'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("physics world"), std::string::npos) << msg;
+  }
+}
+
+TEST(SimGripper, ClosesToACommandedWidthWithoutContact) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20));
+  auto& g = s.rig().gripper();
+  EXPECT_NEAR(g.state().width_m, 0.07, 1e-6);
+  EXPECT_NEAR(g.state().max_width_m, 0.07, 1e-12);
+  g.command_width(0.03, 20.0);
+  s.run(1.0);
+  EXPECT_NEAR(g.state().width_m, 0.03, 0.002);
+  EXPECT_FALSE(g.state().in_contact);
+  g.command_velocity(0.05);  // opens, and stops at the maximum opening
+  s.run(1.5);
+  EXPECT_NEAR(g.state().width_m, 0.07, 0.002);
+}
+
+// A box on the table between the open fingers; closing stalls on it.
+TEST(SimGripper, StopsOnAnObjectWithContactAndGripForce) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.025));
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.45, 0.0, 0.02);
+  s.world().add_object(box(Eigen::Vector3d(0.04, 0.04, 0.04), 0.1), T);
+  s.run(0.2);
+  auto& g = s.rig().gripper();
+  EXPECT_FALSE(g.state().in_contact);
+  g.command_width(0.0, 15.0);
+  s.run(1.0);
+  const ggtwin::GripperState st = g.state();
+  EXPECT_TRUE(st.in_contact);
+  EXPECT_NEAR(st.width_m, 0.04, 0.003);
+  EXPECT_GT(st.grip_force_n, 5.0);
+  EXPECT_LT(st.grip_force_n, 25.0);
+}
+
+// Scripted top-down grasp: descend, close, lift 10 cm, hold; the world's lift test.
+ggtwin::sim::LiftOutcome scripted_grasp(SimRig& s, double grasp_tool_z) {
+  s.move_to_z(grasp_tool_z, 0.05);
+  auto& g = s.rig().gripper();
+  g.command_width(0.0, 20.0);
+  s.run(0.8);
+  s.world().begin_lift_test(s.fingers());
+  s.move_to_z(grasp_tool_z + 0.10, 0.05);
+  s.run(0.5);
+  return s.world().end_lift_test(s.fingers());
+}
+
+TEST(SimGrasp, TopDownGraspLiftsABox) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.12));
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.45, 0.0, 0.02);
+  s.world().add_object(box(Eigen::Vector3d(0.04, 0.04, 0.04), 0.1), T);
+  s.run(0.2);
+  const auto out = scripted_grasp(s, 0.025);
+  EXPECT_TRUE(out.success) << out.reason << " height " << out.height_m << " slip " << out.slip_m;
+  EXPECT_TRUE(out.touches_left && out.touches_right);
+  EXPECT_GT(out.lift_m, 0.08);
+  EXPECT_LT(out.slip_m, 0.01);
+}
+
+// A thin flat object (10 mm tall): grasped at the right depth (fingertips 2.5 mm above
+// the table) it is held; the same grasp 10 mm higher closes above it and lifts nothing.
+TEST(SimGrasp, SameGraspTenMillimetresOffAThinObjectFails) {
+  for (const double offset : {0.0, 0.010}) {
+    SimRig s(Eigen::Vector3d(0.45, 0.0, 0.10));
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(0.45, 0.0, 0.005);
+    s.world().add_object(box(Eigen::Vector3d(0.03, 0.05, 0.010), 0.03), T);
+    s.run(0.2);
+    const auto out = scripted_grasp(s, 0.0075 + offset);  // fingertips 2.5 mm above the table
+    if (offset == 0.0) {
+      EXPECT_TRUE(out.success) << out.reason;
+    } else {
+      EXPECT_FALSE(out.success) << out.reason;
+      EXPECT_LT(s.world().objects().front().T_base_object.translation().z(), 0.01);
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SimWorldWithRobot, ResetIsRefusedWhileARobotIsSpawned) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20));
+  auto& world = dynamic_cast<ggtwin::sim::BulletWorld&>(s.world());
+  EXPECT_THROW(world.reset(world.config()), ggtwin::InputError);
+  EXPECT_TRUE(ggtwin::sim::RobotRegistry::find(world, "mico") != nullptr);
+  EXPECT_THROW(
+      ggtwin::sim::RobotRegistry::spawn(
+          world, "mico",
+          ggtwin::sim::RobotModel(ggtwin::sim::RobotRegistry::find(world, "mico")->model())),
+      ggtwin::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// Same scenario and commands twice: the same state hash, bit for bit, after 2,000 steps.
+TEST(SimWorldWithRobot, SameCommandsGiveTheSameStateHash) {
+  auto run_once = [] {
+    SimRig s(Eigen::Vector3d(0.45, 0.0, 0.06));
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(0.45, 0.0, 0.02);
+    s.world().add_object(box(Eigen::Vector3d(0.04, 0.04, 0.04), 0.1), T);
+    ggtwin::Twist v = ggtwin::Twist::zero();
+    v.linear_mps = Eigen::Vector3d(0.0, 0.0, -0.02);
+    s.rig().arm().command_twist(v);
+    s.rig().gripper().command_width(0.0, 20.0);
+    s.run(2000 * s.world().step_s());
+    return s.world().state_hash();
+  };
+  EXPECT_EQ(run_once(), run_once());
+}
+
+}  // namespace
