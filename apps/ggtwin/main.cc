@@ -1,5 +1,7 @@
 // ggtwin: GG-CNN closed-loop grasping in a Bullet digital twin. Exit codes: 0 success,
 // 2 bad input or configuration, 1 any other failure; errors are one line on stderr.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -10,6 +12,11 @@
 #include "ggtwin/version.h"
 
 int main(int argc, char** argv) {
+  // Every frame allocates a few MB of images. glibc serves blocks over 128 kB with mmap
+  // and returns them on free, so each frame paid ~1,000 fresh page faults: 5.5 ms of a
+  // 19 ms pipeline (measured, 2 threads). Keeping them in the heap removes that.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app{"ggtwin: GG-CNN grasp synthesis and closed-loop grasping in a physics digital twin"};
   app.set_version_flag("--version", std::string("ggtwin ") + GGTWIN_VERSION_STRING);
   std::string log_level = "warn";

@@ -1,4 +1,5 @@
-# Smoke scenario: one plugin of each role, one open-loop attempt on recorded depth.
+# Smoke scenario: one plugin of each role, one open-loop attempt on recorded depth,
+# with GG-CNN choosing the grasp.
 # The depth comes from the Jacquard samples in the shared data folder (set
 # GGTWIN_SHARED_DATA to move it). Jacquard does not publish its virtual camera, so the
 # intrinsics below are this file's assumption (a 1024 px image over a ~60 deg view),
@@ -29,7 +30,8 @@ gripper:
   plugin: kinematic_gripper
   max_width_m: 0.07
 detector:
-  plugin: nearest_surface_detector
+  plugin: ggcnn          # official Cornell weights from the shared data folder
+  crop_px: 1024          # Jacquard views are 1024 px square: use all of it
 controller:
   plugin: open_loop
   pregrasp_height_m: 0.17

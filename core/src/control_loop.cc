@@ -36,7 +36,15 @@ CycleReport ControlLoop::cycle() {
   r.time_s = rig_.clock().now_s();
   r.frame = camera.grab();
   r.new_frame = r.frame.has_value();
-  if (r.frame) r.detection = rig_.detector().detect(*r.frame);
+  if (r.frame) {
+    // A frame the detector cannot use (all invalid: closer than the camera's minimum
+    // range, say) is not the end of an attempt: the controller keeps its last target.
+    try {
+      r.detection = rig_.detector().detect(*r.frame);
+    } catch (const InputError& e) {
+      r.detection_error = e.what();
+    }
+  }
 
   Observation obs;
   obs.time_s = r.time_s;

@@ -78,6 +78,7 @@ class SimCamera final : public DepthCamera {
     if (ro.raycast_threads < 1 || ro.raycast_threads > 64)
       p.fail("raycast_threads", "must be in 1..64");
     const bool allow_fallback = p.get_bool("allow_fallback", false);
+    render_robot_ = p.get_bool("render_robot", true);
     try {
       renderer_ = sim::make_depth_renderer(ro);
     } catch (const InputError& e) {
@@ -143,7 +144,7 @@ class SimCamera final : public DepthCamera {
       std::lock_guard lock(mutex_);
       f.T_base_camera = T_base_camera_;
     }
-    const auto scene = sim::collect_render_scene(*world_, cache_);
+    const auto scene = sim::collect_render_scene(*world_, cache_, render_robot_);
     const sim::RenderedDepth clean = renderer_->render(scene, intrinsics_, f.T_base_camera);
     f.image = sim::apply_sr300_model(clean, intrinsics_, options_, seed_, index);
     f.intrinsics = intrinsics_;
@@ -161,6 +162,7 @@ class SimCamera final : public DepthCamera {
   sim::Sr300Options options_;
   std::unique_ptr<sim::DepthRenderer> renderer_;
   sim::RenderMeshCache cache_;
+  bool render_robot_ = true;  // false: the arm and gripper are invisible to this camera
   double next_due_s_ = 0.0;
   std::uint64_t due_index_ = 0;
   std::deque<Pending> pending_;

@@ -16,6 +16,7 @@ struct CycleReport {
   bool new_frame = false;
   std::optional<DepthFrame> frame;
   std::optional<Detection> detection;
+  std::string detection_error;  // why a new frame gave no detection, if it did not
   ControlCommand command;
 };
 

@@ -1,6 +1,8 @@
 // Tessellation of Bullet collision shapes and the per-shape mesh cache (render_mesh.h).
 #include "ggtwin/sim/render_mesh.h"
 
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <LinearMath/btConvexHullComputer.h>
@@ -281,7 +283,8 @@ void RenderMeshCache::prune_unused() {
   }
 }
 
-std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMeshCache& cache) {
+std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMeshCache& cache,
+                                                 bool include_robot_links) {
   std::map<const btCollisionObject*, bool> no_return;
   for (const SimObject& o : world.objects())
     if (o.no_depth_return) no_return[o.body] = true;
@@ -292,6 +295,7 @@ std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMesh
     const btCollisionObject* body = objs[i];
     const btCollisionShape* shape = body->getCollisionShape();
     if (!shape) continue;
+    if (!include_robot_links && btMultiBodyLinkCollider::upcast(body) != nullptr) continue;
     RenderInstance inst;
     inst.mesh = cache.get(*shape, &inst.mesh_key);
     if (inst.mesh->triangles.empty()) continue;

@@ -4,6 +4,7 @@
 
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/control_loop.h"
+#include "ggtwin/npy.h"
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/protocol.h"
 #include "ggtwin/rig.h"
@@ -41,6 +42,7 @@ class SmokeProtocol final : public Protocol {
     ControlLoop loop(rig, control_rate_hz_);
     ctx.out << "tool start " << rig.arm().T_base_tool().translation().transpose() << " m\n";
     int frames = 0;
+    int unusable_frames = 0;
     std::string last_phase;
     bool finished = false;
     std::int64_t cycle = 0;
@@ -48,6 +50,12 @@ class SmokeProtocol final : public Protocol {
       CycleReport r = loop.cycle();
       if (r.new_frame) {
         ++frames;
+        if (frames == 1 && !ctx.options.out_dir.empty()) {
+          // What the camera saw first, for looking at (numpy.load) or re-running detect.
+          const DepthImage& d = r.frame->image;
+          write_npy(ctx.options.out_dir / "first_frame_depth_m.npy", {d.height, d.width}, d.depth_m.data());
+          summary["first_frame_T_base_camera"] = pose_json(r.frame->T_base_camera);
+        }
         if (r.detection && !r.detection->world_grasps.empty()) {
           const WorldGrasp& g = r.detection->world_grasps.front();
           const ImageGrasp& gi = r.detection->image_grasps.front();
@@ -66,6 +74,9 @@ class SmokeProtocol final : public Protocol {
                {"width_m", g.width_m}});
         }
       }
+      if (!r.detection_error.empty()) {
+        if (unusable_frames++ == 0) ctx.out << "t=" << r.time_s << " s frame unusable: " << r.detection_error << "\n";
+      }
       if (r.command.phase != last_phase) {
         ctx.out << "t=" << r.time_s << " s controller phase: " << r.command.phase << "\n";
         summary["phases"].push_back({{"t_s", r.time_s}, {"phase", r.command.phase}});
@@ -76,6 +87,7 @@ class SmokeProtocol final : public Protocol {
     const GripperState gs = rig.gripper().state();
     summary["cycles"] = cycle;
     summary["frames"] = frames;
+    summary["unusable_frames"] = unusable_frames;
     summary["finished"] = finished;
     summary["sim_time_s"] = rig.clock().now_s();
     summary["final_tool_pose"] = pose_json(rig.arm().T_base_tool());

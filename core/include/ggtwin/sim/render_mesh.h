@@ -75,7 +75,10 @@ class RenderMeshCache {
 // Every collision object of the world (table, objects, robot links): its cached mesh and
 // pose, with the objects' no_depth_return flags. Shapes with no triangles are skipped.
 // Drops cached meshes of shapes no longer in the world.
-std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMeshCache& cache);
+// include_robot_links = false leaves the arm and gripper out of the picture (a camera
+// whose view the gripper would block, for experiments that want the scene alone).
+std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMeshCache& cache,
+                                                 bool include_robot_links = true);
 
 // Sum of the instances' triangles.
 std::size_t triangle_count(const std::vector<RenderInstance>& scene);
