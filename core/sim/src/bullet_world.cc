@@ -12,28 +12,13 @@
 #include <random>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/bullet_conversions.h"
 #include "ggtwin/sim/object_manifest.h"
 
 namespace ggtwin::sim {
 namespace {
 
 btScalar s(double v) { return static_cast<btScalar>(v); }
-
-Eigen::Isometry3d to_eigen(const btTransform& T) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& R = T.getBasis();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out.linear()(r, c) = static_cast<double>(R[r][c]);
-  out.translation() = Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z());
-  return out;
-}
-
-btTransform to_bt(const Eigen::Isometry3d& T) {
-  const Eigen::Quaterniond q(T.linear());
-  const Eigen::Vector3d p = T.translation();
-  return btTransform(btQuaternion(s(q.x()), s(q.y()), s(q.z()), s(q.w())),
-                     btVector3(s(p.x()), s(p.y()), s(p.z())));
-}
 
 // FNV-1a over raw bytes.
 struct Hasher {

@@ -14,19 +14,11 @@
 #include <cmath>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/bullet_conversions.h"
 #include "ggtwin/sim/object_shape.h"
 
 namespace ggtwin::sim {
 namespace {
-
-Eigen::Isometry3d to_eigen(const btTransform& T) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& R = T.getBasis();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out.linear()(r, c) = static_cast<double>(R[r][c]);
-  out.translation() = Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z());
-  return out;
-}
 
 Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 

@@ -5,22 +5,11 @@
 #include <cmath>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/bullet_conversions.h"
 #include "ggtwin/sim/mesh_io.h"
 
 namespace ggtwin::sim {
 namespace {
-
-btTransform to_bt(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d R = T.linear();
-  const Eigen::Vector3d p = T.translation();
-  return btTransform(btMatrix3x3(static_cast<btScalar>(R(0, 0)), static_cast<btScalar>(R(0, 1)),
-                                 static_cast<btScalar>(R(0, 2)), static_cast<btScalar>(R(1, 0)),
-                                 static_cast<btScalar>(R(1, 1)), static_cast<btScalar>(R(1, 2)),
-                                 static_cast<btScalar>(R(2, 0)), static_cast<btScalar>(R(2, 1)),
-                                 static_cast<btScalar>(R(2, 2))),
-                     btVector3(static_cast<btScalar>(p.x()), static_cast<btScalar>(p.y()),
-                               static_cast<btScalar>(p.z())));
-}
 
 btScalar s(double v) { return static_cast<btScalar>(v); }
 

@@ -1,10 +1,9 @@
 // Tessellation of Bullet collision shapes and the per-shape mesh cache (render_mesh.h).
 #include "ggtwin/sim/render_mesh.h"
 
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <atomic>
@@ -12,19 +11,11 @@
 #include <string>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/bullet_conversions.h"
 #include "ggtwin/sim/physics_world.h"
 
 namespace ggtwin::sim {
 namespace {
-
-Eigen::Isometry3d to_eigen(const btTransform& t) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& b = t.getBasis();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) T.linear()(r, c) = b[r][c];
-  T.translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
-  return T;
-}
 
 std::uint32_t idx(std::size_t i) { return static_cast<std::uint32_t>(i); }
 

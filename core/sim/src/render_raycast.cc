@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/bullet_conversions.h"
 #include "render_backends.h"
 
 namespace ggtwin::sim::detail {
@@ -30,18 +31,6 @@ struct Target {
   std::unique_ptr<btCollisionObject> object;
   btVector3 lo, hi;  // world AABB
 };
-
-btTransform to_bt(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d& R = T.linear();
-  btMatrix3x3 b(static_cast<btScalar>(R(0, 0)), static_cast<btScalar>(R(0, 1)),
-                static_cast<btScalar>(R(0, 2)), static_cast<btScalar>(R(1, 0)),
-                static_cast<btScalar>(R(1, 1)), static_cast<btScalar>(R(1, 2)),
-                static_cast<btScalar>(R(2, 0)), static_cast<btScalar>(R(2, 1)),
-                static_cast<btScalar>(R(2, 2)));
-  const Eigen::Vector3d& t = T.translation();
-  return btTransform(b, btVector3(static_cast<btScalar>(t.x()), static_cast<btScalar>(t.y()),
-                                  static_cast<btScalar>(t.z())));
-}
 
 // Slab test of the segment from + s (to - from), s in [0, 1], against an AABB.
 bool segment_hits_box(const btVector3& from, const btVector3& inv_dir, const btVector3& lo,

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/bullet_conversions.h"
 #include "ggtwin/sim/mesh_io.h"
 
 namespace ggtwin::sim {
@@ -29,14 +30,6 @@ btQuaternion bt_quat(const Eigen::Matrix3d& R) {
 btTransform bt(const Eigen::Isometry3d& T) {
   return btTransform(bt_quat(T.linear()), bt(Eigen::Vector3d(T.translation())));
 }
-Eigen::Isometry3d to_eigen(const btTransform& t) {
-  const btQuaternion q = t.getRotation();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  T.translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
-  return T;
-}
-
 std::unique_ptr<btCollisionShape> make_shape(const RobotShape& s) {
   switch (s.kind) {
     case RobotShape::Kind::box:
