@@ -1,6 +1,7 @@
 # User meshes from the shared data folder (never copied into the repository): any OBJ
 # or STL joins a set like this. decomposition: given = each 'o'/'g' of the file is one
-# convex part (VHACD outputs); hull = one convex hull of all vertices.
+# convex part (VHACD outputs); hull = one convex hull of all vertices; hacd = a convex
+# decomposition computed by HACD on load (optional max_hulls: 16, concavity_m: 0.01).
 set: shared_meshes
 description: "Dex-Net adversarial, YCB-type (OCRTOC) and Bullet random_urdfs meshes from ${GGTWIN_SHARED_DATA}"
 objects:
@@ -10,21 +11,21 @@ objects:
     scale: 1.0
     no_depth_return: false
     parts:
-      - mesh: {file: "${GGTWIN_SHARED_DATA}/objects_dexnet_adversarial/pawn.obj", decomposition: hull}
+      - mesh: {file: "${GGTWIN_SHARED_DATA}/objects_dexnet_adversarial/pawn.obj", decomposition: hacd}
   - name: dexnet_bar_clamp
     mass_kg: 0.06
     friction: 0.6
     scale: 1.0
     no_depth_return: false
     parts:
-      - mesh: {file: "${GGTWIN_SHARED_DATA}/objects_dexnet_adversarial/bar_clamp.obj", decomposition: hull}
+      - mesh: {file: "${GGTWIN_SHARED_DATA}/objects_dexnet_adversarial/bar_clamp.obj", decomposition: hacd}
   - name: dexnet_gearbox
     mass_kg: 0.09
     friction: 0.6
     scale: 1.0
     no_depth_return: false
     parts:
-      - mesh: {file: "${GGTWIN_SHARED_DATA}/objects_dexnet_adversarial/gearbox_from_graspit_iv.obj", decomposition: hull}
+      - mesh: {file: "${GGTWIN_SHARED_DATA}/objects_dexnet_adversarial/gearbox_from_graspit_iv.obj", decomposition: hacd}
   - name: ycb_mug
     mass_kg: 0.30
     friction: 0.8

@@ -21,6 +21,10 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/objects/" DESTINATION "${CMAKE_INSTALL_
 # URDF checks (robot_model.cc) read the XML with TinyXML, the parser urdfdom itself uses.
 find_library(GGTWIN_TINYXML_LIBRARY tinyxml REQUIRED)
 target_link_libraries(ggtwin_sim PRIVATE ${GGTWIN_TINYXML_LIBRARY})
+# Convex decomposition of user meshes (mesh_hacd.cc, `decomposition: hacd`): Bullet's
+# HACD from Debian's libbullet-extras-dev; its headers come with BULLET_INCLUDE_DIRS.
+find_library(GGTWIN_HACD_LIBRARY HACD REQUIRED)
+target_link_libraries(ggtwin_sim PRIVATE ${GGTWIN_HACD_LIBRARY})
 # Depth rendering (render_egl.cc): OpenGL through EGL with no display (GLVND's
 # libOpenGL + libEGL; Mesa's llvmpipe where there is no GPU). Headers as SYSTEM.
 set(OpenGL_GL_PREFERENCE GLVND)

@@ -20,10 +20,15 @@
 namespace ggtwin::sim {
 namespace {
 
-double positive(const Params& p, const std::string& key) {
-  const double v = p.get_double(key);
+double checked_positive(const Params& p, const std::string& key, double v) {
   if (!(v > 0.0) || !std::isfinite(v)) p.fail(key, key + " must be a positive number");
   return v;
+}
+double positive(const Params& p, const std::string& key) {
+  return checked_positive(p, key, p.get_double(key));
+}
+double positive(const Params& p, const std::string& key, double fallback) {
+  return checked_positive(p, key, p.get_double(key, fallback));
 }
 
 // A list of [x, y, z] points under `key`.
@@ -159,9 +164,22 @@ void add_part(const Params& p, std::vector<ShapePart>& out) {
     if (!std::filesystem::exists(part.mesh_file))
       s.fail("file", "mesh file not found: " + part.mesh_file.string());
     part.decomposition = s.get_string("decomposition", "hull");
-    if (part.decomposition != "hull" && part.decomposition != "given")
+    if (part.decomposition != "hull" && part.decomposition != "given" &&
+        part.decomposition != "hacd")
       s.fail("decomposition",
-             "decomposition must be 'hull' or 'given', found '" + part.decomposition + "'");
+             "decomposition must be 'hull', 'given' or 'hacd', found '" + part.decomposition + "'");
+    if (part.decomposition == "hacd") {
+      // 16 hulls are enough for the grasping-scale objects here (Dex-Net's adversarial
+      // parts need ~5-12) and keep contact generation cheap; 1 cm of concavity is about
+      // a gripper finger's thickness: dents a finger cannot enter need not be modelled.
+      const std::int64_t max_hulls = s.get_int("max_hulls", part.max_hulls);
+      if (max_hulls < 1 || max_hulls > 256) s.fail("max_hulls", "max_hulls must be in [1, 256]");
+      part.max_hulls = static_cast<int>(max_hulls);
+      part.concavity_m = positive(s, "concavity_m", part.concavity_m);
+    } else {
+      for (const char* key : {"max_hulls", "concavity_m"})
+        if (s.has(key)) s.fail(key, std::string(key) + " applies to decomposition 'hacd' only");
+    }
   }
   out.push_back(part);
 }

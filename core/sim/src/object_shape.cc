@@ -6,6 +6,7 @@
 
 #include "ggtwin/error.h"
 #include "ggtwin/sim/bullet_conversions.h"
+#include "ggtwin/sim/mesh_hacd.h"
 #include "ggtwin/sim/mesh_io.h"
 
 namespace ggtwin::sim {
@@ -109,7 +110,13 @@ std::unique_ptr<ObjectShape> build_object_shape(const ObjectSpec& spec) {
         break;
       }
       case ShapePart::Kind::mesh: {
-        const TriangleMesh mesh = read_mesh(p.mesh_file);
+        TriangleMesh mesh = read_mesh(p.mesh_file);
+        if (p.decomposition == "hacd") {  // its hulls become groups, built like `given`
+          HacdOptions o;
+          o.max_hulls = p.max_hulls;
+          o.concavity = p.concavity_m / k;  // in the file's units
+          mesh = hacd_decompose(mesh, o, p.mesh_file.string());
+        }
         std::vector<std::vector<int>> groups = mesh.groups;
         if (p.decomposition == "hull") {
           groups.assign(1, {});

@@ -20,8 +20,9 @@
 // [[x,y,z], ...]}, ellipsoid {radii_m: [a,b,c]} (a generated hull), ring
 // {inner_radius_m, outer_radius_m, height_m, arc_rad (2 pi), segments (12)} (annulus
 // sectors about z, from +x), chain {points_m: [[x,y,z], ...], radius_m} (capsules
-// along a polyline: cables), mesh {file, decomposition: hull|given} (OBJ/STL; ${VAR}
-// expands, relative paths from the manifest's folder).
+// along a polyline: cables), mesh {file, decomposition: hull|given|hacd, max_hulls
+// (16), concavity_m (0.01)} (OBJ/STL; ${VAR} expands, relative paths from the
+// manifest's folder; max_hulls and concavity_m only with hacd, see mesh_hacd.h).
 #pragma once
 
 #include <filesystem>

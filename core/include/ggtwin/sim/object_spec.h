@@ -19,9 +19,13 @@ struct ShapePart {
   double height_m = 0.0;  // cylinder: full height along z; capsule: cylinder part along z
   std::vector<Eigen::Vector3d> points_m;  // hull: the convex hull of these points
   // mesh: an OBJ or STL file. decomposition "hull" = one convex hull of all vertices;
-  // "given" = each OBJ object/group ('o'/'g') is one convex part (e.g. a VHACD output).
+  // "given" = each OBJ object/group ('o'/'g') is one convex part (e.g. a VHACD output);
+  // "hacd" = a convex decomposition computed by HACD (mesh_hacd.h) into at most
+  // max_hulls parts, with at most concavity_m (metres, after `scale`) of concavity.
   std::filesystem::path mesh_file;
   std::string decomposition = "hull";
+  int max_hulls = 16;
+  double concavity_m = 0.01;
   Eigen::Isometry3d T_object_part = Eigen::Isometry3d::Identity();
 };
 
