@@ -8,6 +8,18 @@ namespace ggtwin {
 
 Rig::Rig(const Scenario& scenario, const PluginRegistry& registry, std::uint64_t seed)
     : scenario_(scenario) {
+  try {
+    build(registry, seed);
+  } catch (...) {
+    // The destructor does not run for a half-built rig: unwind here, in reverse, so a
+    // plugin never outlives what it was configured against (the gripper the arm's robot).
+    teardown();
+    throw;
+  }
+}
+
+void Rig::build(const PluginRegistry& registry, std::uint64_t seed) {
+  const Scenario& scenario = scenario_;
   check_plugins_available(scenario, registry);
   World* world = nullptr;
   // World first: the sim plugins register with it when they are configured.
@@ -34,9 +46,14 @@ Rig::Rig(const Scenario& scenario, const PluginRegistry& registry, std::uint64_t
   for (PluginKind kind : order_) plugins_.at(kind)->activate();
 }
 
-Rig::~Rig() {
-  // Reverse order: controller and detector stop before the hardware they drive.
+Rig::~Rig() { teardown(); }
+
+void Rig::teardown() {
+  // Reverse order: controller and detector stop before the hardware they drive, and the
+  // world goes last.
   for (auto it = order_.rbegin(); it != order_.rend(); ++it) plugins_.erase(*it);
+  order_.clear();
+  plugins_.clear();
 }
 
 const ManagedPlugin& Rig::get(PluginKind kind) const {

@@ -42,6 +42,8 @@ class Rig {
   [[nodiscard]] std::string plugin_name(PluginKind kind) const;
 
  private:
+  void build(const PluginRegistry& registry, std::uint64_t seed);
+  void teardown();
   [[nodiscard]] const ManagedPlugin& get(PluginKind kind) const;
   const Scenario& scenario_;
   std::map<PluginKind, std::unique_ptr<ManagedPlugin>> plugins_;
