@@ -14,6 +14,13 @@ endif()
 option(GGTWIN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GGTWIN_WERROR "Treat warnings as errors in project code" ON)
 
+# ccache, where installed, makes the many build trees of a 2-core machine cheap.
+find_program(GGTWIN_CCACHE ccache)
+if(GGTWIN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER "${GGTWIN_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${GGTWIN_CCACHE}")
+endif()
+
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GgtwinWarnings)
