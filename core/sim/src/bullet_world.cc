@@ -111,9 +111,10 @@ void BulletWorld::reset(const BulletWorldConfig& config) {
   btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, &bullet_->table_shape);
   ci.m_startWorldTransform = T_table;
   ci.m_friction = s(config.table_friction);
-  // Bullet multiplies the two bodies' rolling friction: 1 here makes each
-  // object's own rolling_friction_m the effective one against the table.
-  ci.m_rollingFriction = 1.0f;
+  // No rolling friction on the table: Bullet 3 combines a pair's rolling friction as
+  // rf_a * f_b + rf_b * f_a (not rf_a * rf_b), so a table value would add
+  // rf_table * f_object (~0.7 m of lever) to every object and hold a die on a corner.
+  ci.m_rollingFriction = 0.0f;
   bullet_->table = std::make_unique<btRigidBody>(ci);
   world_->addRigidBody(bullet_->table.get());
   clock_.reset();
@@ -260,7 +261,10 @@ int BulletWorld::add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_b
   btRigidBody::btRigidBodyConstructionInfo ci(s(spec.mass_kg), b->motion.get(),
                                               b->shape->compound.get(), b->shape->inertia_kgm2);
   ci.m_friction = s(spec.friction);
-  ci.m_rollingFriction = s(spec.rolling_friction);
+  // Against the table (rolling friction 0) Bullet's combination gives rf * table
+  // friction: divide by it so the object's own rolling_friction_m is the effective one.
+  const double table_f = config_.table_friction;
+  ci.m_rollingFriction = s(table_f > 0.0 ? spec.rolling_friction / table_f : spec.rolling_friction);
   ci.m_restitution = s(spec.restitution);
   b->rigid = std::make_unique<btRigidBody>(ci);
   // Small objects: continuous collision against tunnelling through the table or fingers.
@@ -386,7 +390,27 @@ std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
   }
   settle(config_.settle_max_s);
   remove_fence();
-  settle(1.0);
+  settle(2.0);
+  // What rolled out of the workspace once the fence went is put back nearer the
+  // centre, as the experimenter would (the paper empties the box into the workspace).
+  for (int round = 0; round < 3; ++round) {
+    bool moved = false;
+    for (int id : ids) {
+      const Body& b = *bodies_.at(id);
+      const btVector3 o = b.rigid->getWorldTransform().getOrigin();
+      if (w.contains(Eigen::Vector2d(o.x(), o.y()), -0.01)) continue;
+      const double ux = uniform01(rng), uy = uniform01(rng), yaw = 2 * M_PI * uniform01(rng);
+      const Eigen::Vector3d to(w.center_xy_m.x() + (ux - 0.5) * 0.5 * w.size_xy_m.x(),
+                               w.center_xy_m.y() + (uy - 0.5) * 0.5 * w.size_xy_m.y(),
+                               config_.table_top_z_m + config_.drop_height_m +
+                                   b.shape->bounding_radius_m);
+      perturb_object(id, to - Eigen::Vector3d(o.x(), o.y(), o.z()),
+                     Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+      moved = true;
+    }
+    if (!moved) break;
+    settle(2.0);
+  }
   return ids;
 }
 
