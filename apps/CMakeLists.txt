@@ -6,5 +6,12 @@ target_include_directories(ggtwin SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(ggtwin PRIVATE ggtwin::core ggtwin::sim CLI11::CLI11 nlohmann_json::nlohmann_json
                              opencv_core opencv_imgcodecs opencv_imgproc)
 ggtwin_target_warnings(ggtwin)
+# `ggtwin eval` runs the detector's pipeline (ggcnn_net); `ggtwin train` needs libtorch.
+target_link_libraries(ggtwin PRIVATE ggcnn_net)
+if(TARGET ggcnn_train)
+  find_package(Torch REQUIRED)  # its imported targets are directory-scoped
+  target_link_libraries(ggtwin PRIVATE ggcnn_train)
+  target_compile_definitions(ggtwin PRIVATE GGTWIN_WITH_TRAINING=1)
+endif()
 install(TARGETS ggtwin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/ggtwin)

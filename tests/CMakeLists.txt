@@ -36,7 +36,9 @@ set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES TIMEOUT 300)
 ggtwin_add_test_suite(sim_world_tests sim_world ggtwin::sim)
 ggtwin_add_test_suite(sim_robot_tests sim_robot ggtwin::sim)
 ggtwin_add_test_suite(sim_camera_tests sim_camera ggtwin::sim)
-foreach(suite sim_world_tests sim_robot_tests sim_camera_tests)
+# Grasp-experiment protocols (issue 7): movement/kinematic-error draws, runner via the CLI.
+ggtwin_add_test_suite(grasp_protocol_tests grasp_protocols ggtwin::sim)
+foreach(suite sim_world_tests sim_robot_tests sim_camera_tests grasp_protocol_tests)
   if(TARGET ${suite})
     target_include_directories(${suite} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
     target_compile_definitions(${suite} PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}"
@@ -53,4 +55,36 @@ if(TARGET ggcnn_net)
   target_include_directories(ggcnn_detect_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
   target_compile_definitions(ggcnn_detect_tests PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
   add_dependencies(ggcnn_detect_tests ggtwin ${ggtwin_plugin_targets})
+endif()
+
+# Grasp datasets (readers, targets, augmentation, rectangle metric) and GG-CNN training.
+ggtwin_add_test_suite(grasp_dataset_tests grasp_dataset ggtwin::core)
+if(TARGET grasp_dataset_tests)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+  target_include_directories(grasp_dataset_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
+  target_include_directories(grasp_dataset_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(grasp_dataset_tests PRIVATE opencv_core opencv_imgcodecs)
+  target_link_libraries(grasp_dataset_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(grasp_dataset_tests PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
+  add_dependencies(grasp_dataset_tests ggtwin)
+endif()
+if(TARGET ggcnn_train)
+  find_package(Torch REQUIRED)  # its imported targets are directory-scoped
+  ggtwin_add_test_suite(ggcnn_train_tests ggcnn_train ggcnn_train)
+endif()
+
+# Real-hardware plugins (issue 9): SDK plugins against fake vendor libraries, ROS1 bridge
+# plugins against a real rosmaster and stand-in nodes.
+add_subdirectory(hardware_sdk)
+if(TARGET ggtwin_ros_common)
+  add_subdirectory(hardware_ros)
+endif()
+
+# Dataset generation (`ggtwin datagen`, issue 8): small datasets with real physics and rendering.
+ggtwin_add_test_suite(datagen_tests datagen ggtwin::sim)
+if(TARGET datagen_tests)
+  target_include_directories(datagen_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
+  target_compile_definitions(datagen_tests PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
+  target_link_libraries(datagen_tests PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(datagen_tests ggtwin)
 endif()

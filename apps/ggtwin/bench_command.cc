@@ -118,6 +118,7 @@ void add_bench_command(CLI::App& app, Runner& run) {
   detect->callback([&run, a] { run = [a] { return run_bench_detect(*a); }; });
   add_bench_sim(bench, run);
   add_bench_camera(bench, run);
+  add_bench_train(bench, run);
 }
 
 }  // namespace ggtwin::cli

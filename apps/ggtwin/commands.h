@@ -11,11 +11,17 @@ using Runner = std::function<int()>;
 
 void add_plugins_command(CLI::App& app, Runner& run);
 void add_run_command(CLI::App& app, Runner& run);
+void add_report_command(CLI::App& app, Runner& run);
 void add_detect_command(CLI::App& app, Runner& run);
 void add_bench_command(CLI::App& app, Runner& run);
+void add_datagen_command(CLI::App& app, Runner& run);
 // `bench sim`, registered on the `bench` sub-command by add_bench_command.
 void add_bench_sim(CLI::App* bench, Runner& run);
 // `bench camera`, likewise.
 void add_bench_camera(CLI::App* bench, Runner& run);
+// GG-CNN training and rectangle-metric evaluation on grasp datasets; `bench train`.
+void add_train_command(CLI::App& app, Runner& run);
+void add_eval_command(CLI::App& app, Runner& run);
+void add_bench_train(CLI::App* bench, Runner& run);
 
 }  // namespace ggtwin::cli

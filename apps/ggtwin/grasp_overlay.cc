@@ -46,7 +46,22 @@ void draw_grasp(cv::Mat& img, const ImageGrasp& g, const cv::Scalar& colour, int
   cv::circle(img, c, thickness + 1, colour, cv::FILLED, cv::LINE_AA);
 }
 
+void write_png_atomically(const std::filesystem::path& png, const cv::Mat& img) {
+  const std::filesystem::path tmp = png.string() + ".tmp.png";
+  if (!cv::imwrite(tmp.string(), img)) throw InputError(png.string() + ": cannot write PNG");
+  std::filesystem::rename(tmp, png);
+}
+
 }  // namespace
+
+void write_depth_with_grasp(const std::filesystem::path& png, const DepthImage& depth,
+                            const ImageGrasp* grasp, const std::string& caption) {
+  cv::Mat img = depth_to_bgr(depth);
+  if (grasp != nullptr)
+    draw_grasp(img, *grasp, cv::Scalar(0, 0, 255), std::max(1, depth.width / 320));
+  cv::putText(img, caption, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 0}, 1, cv::LINE_AA);
+  write_png_atomically(png, img);
+}
 
 void write_grasp_overlay(const std::filesystem::path& png, const DepthImage& depth,
                          const Detection& det) {
@@ -70,10 +85,7 @@ void write_grasp_overlay(const std::filesystem::path& png, const DepthImage& dep
               cv::LINE_AA);
   cv::putText(both, "Q (crop)", {left.cols + 8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255},
               1, cv::LINE_AA);
-  const std::filesystem::path tmp = png.string() + ".tmp.png";
-  if (!cv::imwrite(tmp.string(), both))
-    throw InputError(png.string() + ": cannot write overlay PNG");
-  std::filesystem::rename(tmp, png);
+  write_png_atomically(png, both);
 }
 
 }  // namespace ggtwin::cli

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "ggtwin/depth_image.h"
 #include "ggtwin/grasp_detector.h"
@@ -11,5 +12,9 @@ namespace ggtwin::cli {
 
 void write_grasp_overlay(const std::filesystem::path& png, const DepthImage& depth,
                          const Detection& detection);
+
+// The depth image alone with one grasp drawn and a caption (report pages).
+void write_depth_with_grasp(const std::filesystem::path& png, const DepthImage& depth,
+                            const ImageGrasp* grasp, const std::string& caption);
 
 }  // namespace ggtwin::cli

@@ -27,8 +27,12 @@ int main(int argc, char** argv) {
   ggtwin::cli::Runner run;
   ggtwin::cli::add_plugins_command(app, run);
   ggtwin::cli::add_run_command(app, run);
+  ggtwin::cli::add_report_command(app, run);
   ggtwin::cli::add_detect_command(app, run);
   ggtwin::cli::add_bench_command(app, run);
+  ggtwin::cli::add_train_command(app, run);
+  ggtwin::cli::add_eval_command(app, run);
+  ggtwin::cli::add_datagen_command(app, run);
 
   try {
     app.parse(argc, argv);

@@ -1,7 +1,9 @@
-// `ggtwin run SCENARIO.yaml [--out DIR] [--seed S]`: validates and runs a scenario.
+// `ggtwin run SCENARIO.yaml [--out DIR] [--seed S] [--trials N] [--threads T]
+// [--objects LIST]`: validates and runs a scenario.
 #include <iostream>
 
 #include "commands.h"
+#include "ggtwin/error.h"
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/protocol.h"
 #include "ggtwin/scenario.h"
@@ -13,7 +15,25 @@ struct RunArgs {
   std::string scenario;
   std::string out;
   std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> trials;
+  int threads = 0;
+  std::string objects;
 };
+
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  while (pos <= list.size() && !list.empty()) {
+    const std::size_t comma = list.find(',', pos);
+    std::string name =
+        list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    if (name.empty()) throw InputError("--objects: empty name in '" + list + "'");
+    out.push_back(name);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return out;
+}
 }  // namespace
 
 void add_run_command(CLI::App& app, Runner& run) {
@@ -22,6 +42,11 @@ void add_run_command(CLI::App& app, Runner& run) {
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", args->out, "Folder for results (summary.json, ...)");
   cmd->add_option("--seed", args->seed, "Override the scenario's seed");
+  cmd->add_option("--trials", args->trials,
+                  "Attempts per object (per sigma and controller; runs for clutter)");
+  cmd->add_option("--threads", args->threads, "Attempts run in parallel (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--objects", args->objects, "Comma-separated object names to keep");
   cmd->callback([&run, args] {
     run = [args] {
       const Scenario scenario = load_scenario(args->scenario);
@@ -30,6 +55,10 @@ void add_run_command(CLI::App& app, Runner& run) {
       RunOptions options;
       options.out_dir = args->out;
       options.seed = args->seed;
+      if (args->trials && *args->trials <= 0) throw InputError("--trials must be positive");
+      options.trials = args->trials;
+      options.threads = args->threads;
+      options.objects = split_names(args->objects);
       return run_scenario(scenario, registry, options, std::cout);
     };
   });

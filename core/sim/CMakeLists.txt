@@ -31,3 +31,6 @@ set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(Threads REQUIRED)
 target_link_libraries(ggtwin_sim PRIVATE OpenGL::OpenGL OpenGL::EGL Threads::Threads)
+# Grasp-experiment protocols (src/protocols): trial records and summaries are JSON.
+target_link_libraries(ggtwin_sim PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(ggtwin_sim PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src/protocols")

@@ -9,7 +9,7 @@
 namespace ggtwin {
 
 ControlLoop::ControlLoop(Rig& rig, double control_rate_hz)
-    : rig_(rig), period_s_(1.0 / control_rate_hz) {
+    : rig_(rig), period_s_(1.0 / control_rate_hz), safety_(rig.scenario().safety) {
   if (!(control_rate_hz > 0.0) || !std::isfinite(control_rate_hz)) {
     throw InputError("control rate must be a positive number of Hz");
   }
@@ -34,7 +34,7 @@ CycleReport ControlLoop::cycle() {
   DepthCamera& camera = rig_.camera();
   camera.set_mount_pose(arm.T_base_camera());
   r.time_s = rig_.clock().now_s();
-  r.frame = camera.grab();
+  if (wants_frames_) r.frame = camera.grab();
   r.new_frame = r.frame.has_value();
   if (r.frame) {
     // A frame the detector cannot use (all invalid: closer than the camera's minimum
@@ -53,7 +53,14 @@ CycleReport ControlLoop::cycle() {
   obs.frame = r.frame ? &*r.frame : nullptr;
   obs.detection = r.detection ? &*r.detection : nullptr;
   r.command = rig_.controller().update(obs);
+  wants_frames_ = r.command.wants_frames;
 
+  // The simulated kinematic error distorts the command as a miscalibrated arm would;
+  // safety limits come after it, as the last word before the arm.
+  r.command.v_base_tool.linear_mps = I_plus_C_.transpose() * r.command.v_base_tool.linear_mps;
+  // Limits apply whatever the controller asked; the report keeps what was sent.
+  r.command.v_base_tool =
+      safety_.limit(r.command.v_base_tool, obs.T_base_tool.translation(), period_s_);
   arm.command_twist(r.command.v_base_tool);
   Gripper& gripper = rig_.gripper();
   switch (r.command.gripper) {

@@ -23,6 +23,19 @@ Gripper::~Gripper() = default;
 GraspDetector::~GraspDetector() = default;
 Controller::~Controller() = default;
 void Controller::begin_attempt(std::uint64_t /*seed*/) {}
+const char* to_string(AttemptStage stage) {
+  switch (stage) {
+    case AttemptStage::approach:
+      return "approach";
+    case AttemptStage::close:
+      return "close";
+    case AttemptStage::lift:
+      return "lift";
+    case AttemptStage::done:
+      return "done";
+  }
+  return "?";
+}
 World::~World() = default;
 
 }  // namespace ggtwin

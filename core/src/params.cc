@@ -327,4 +327,18 @@ void Params::fail(const std::string& key, const std::string& message) const {
 const SourceMark& Params::mark() const { return node_->mark; }
 const std::string& Params::path() const { return node_->path; }
 
+ParamNodePtr clone_tree(const ParamNodePtr& node) {
+  if (!node) return nullptr;
+  auto copy = std::make_shared<ParamNode>();
+  copy->kind = node->kind;
+  copy->mark = node->mark;
+  copy->path = node->path;
+  copy->scalar = node->scalar;
+  copy->items.reserve(node->items.size());
+  for (const auto& item : node->items) copy->items.push_back(clone_tree(item));
+  copy->entries.reserve(node->entries.size());
+  for (const auto& [key, value] : node->entries) copy->entries.emplace_back(key, clone_tree(value));
+  return copy;
+}
+
 }  // namespace ggtwin

@@ -22,7 +22,7 @@ int run_scenario(const Scenario& scenario, const PluginRegistry& registry,
         "kind", "unknown protocol '" + scenario.protocol + "' (known: " + known + ")");
   }
   std::unique_ptr<Protocol> protocol = it->second();
-  protocol->configure(scenario.protocol_params);
+  protocol->configure_for_run(scenario.protocol_params, scenario, options);
   scenario.protocol_params.require_all_used();
   RunContext ctx{scenario, registry, options, options.seed.value_or(scenario.seed), out};
   if (!options.out_dir.empty()) {

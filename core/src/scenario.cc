@@ -9,8 +9,9 @@
 namespace ggtwin {
 namespace {
 
-const char* const kTopLevelKeys[] = {"name", "description", "seed",     "protocol",   "camera",
-                                     "arm",  "gripper",     "detector", "controller", "world"};
+const char* const kTopLevelKeys[] = {"name",       "description", "seed",    "protocol",
+                                     "camera",     "arm",         "gripper", "detector",
+                                     "controller", "world",       "safety"};
 
 std::string join_names(const std::vector<std::string>& names) {
   std::string s;
@@ -40,7 +41,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
     if (!known) {
       node->fail("unknown key '" + key +
                  "' (expected name, description, seed, protocol, camera, arm, gripper, detector, "
-                 "controller, world)");
+                 "controller, world, safety)");
     }
   }
   const std::filesystem::path base = file.has_parent_path() ? file.parent_path() : ".";
@@ -56,6 +57,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   s.protocol = protocol.get_string("kind");
   protocol.node()->find("kind")->used = true;
   s.protocol_params = protocol;
+  // Checked here, so a bad limit is refused before any plugin touches hardware.
+  if (auto safety = s.root->find("safety")) {
+    if (safety->kind != ParamNode::Kind::map) safety->fail("'safety' must be a map of limits");
+    safety->used = true;
+  }
+  s.safety = parse_safety_config(top.child("safety"));
 
   for (PluginKind kind : kAllPluginKinds) {
     const std::string key = to_string(kind);

@@ -25,3 +25,16 @@ ggtwin_target_warnings(ggcnn_net_bench)
 
 # The detector plugin.
 ggtwin_add_plugin(ggcnn SOURCES detector/ggcnn_detector.cc LIBRARIES ggcnn_net)
+# The shipped model (trained in the twin, models/README.md): the detector's default.
+target_compile_definitions(ggtwin_plugin_ggcnn PRIVATE
+  GGTWIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+  GGTWIN_INSTALL_MODEL_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/ggtwin/models")
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ggtwin/models FILES_MATCHING PATTERN "*.ggcnn")
+
+# Training (libtorch, CPU): optional, so the detector builds without libtorch-dev.
+find_package(Torch QUIET)
+if(Torch_FOUND)
+  add_subdirectory(train)
+else()
+  message(WARNING "libtorch not found: `ggtwin train` and `ggtwin bench train` are not built")
+endif()

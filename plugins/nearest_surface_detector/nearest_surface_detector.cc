@@ -1,5 +1,7 @@
 // Detector "nearest_surface_detector": a model-free baseline. The pixels within `band_m`
-// of the nearest valid depth form the top surface; the grasp sits at their centroid and
+// of the highest valid point (height in the base frame, so a tilted wrist camera's
+// closest table corner does not win; for a camera looking straight down this is the
+// nearest depth) form the top surface; the grasp sits at their centroid and
 // closes across their narrow principal axis. Quality is the surface's elongation,
 // 1 - lambda_min / lambda_max (elongated tops are easier to pinch across).
 // It produces no pixelwise grasp map.
@@ -25,18 +27,30 @@ class NearestSurfaceDetector final : public ggtwin::GraspDetector {
   ggtwin::Detection detect(const ggtwin::DepthFrame& frame) override {
     const ggtwin::DepthImage& img = frame.image;
     if (img.empty()) throw ggtwin::InputError("nearest_surface_detector: empty depth image");
-    float z_min = std::numeric_limits<float>::infinity();
-    for (float d : img.depth_m) {
-      if (ggtwin::DepthImage::valid(d)) z_min = std::min(z_min, d);
+    // Height of every valid pixel's point in the base frame.
+    const ggtwin::CameraIntrinsics& k = frame.intrinsics;
+    const Eigen::Matrix3d R = frame.T_base_camera.linear();
+    const Eigen::Vector3d t = frame.T_base_camera.translation();
+    std::vector<float> height_m(img.depth_m.size(), -std::numeric_limits<float>::infinity());
+    float top_m = -std::numeric_limits<float>::infinity();
+    for (int r = 0; r < img.height; ++r) {
+      for (int c = 0; c < img.width; ++c) {
+        const float d = img.at(r, c);
+        if (!ggtwin::DepthImage::valid(d)) continue;
+        const Eigen::Vector3d p_cam((c - k.cx) / k.fx * d, (r - k.cy) / k.fy * d, d);
+        const auto h = static_cast<float>(R.row(2).dot(p_cam) + t.z());
+        height_m[static_cast<std::size_t>(r) * img.width + c] = h;
+        top_m = std::max(top_m, h);
+      }
     }
-    if (!std::isfinite(z_min))
+    if (!std::isfinite(top_m))
       throw ggtwin::InputError("nearest_surface_detector: no valid depth pixel");
     // First and second moments of the top surface, in pixels.
     double n = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0, sz = 0;
     for (int r = 0; r < img.height; ++r) {
       for (int c = 0; c < img.width; ++c) {
         const float d = img.at(r, c);
-        if (!ggtwin::DepthImage::valid(d) || d > z_min + band_m_) continue;
+        if (height_m[static_cast<std::size_t>(r) * img.width + c] < top_m - band_m_) continue;
         n += 1;
         su += c;
         sv += r;

@@ -1,16 +1,19 @@
-// Controller "open_loop" (paper Sec. V-E1): take the best grasp of the first frame,
-// move to a pre-grasp pose `pregrasp_height_m` above it with the gripper aligned,
-// descend until the grasp pose is reached or contact is felt, close, lift back to the
-// start height. Velocities are proportional to the pose error and clipped.
+// Controller "open_loop" (paper Sec. V-E1): take the best grasp of the first usable
+// frame, move to a pre-grasp pose `pregrasp_height_m` above it with the gripper
+// aligned and opened, descend until the grasp pose is reached or contact is felt,
+// close, lift back to the start height. Velocities are proportional to the pose
+// error and clipped. After the first grasp it looks at no more frames.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "ggtwin/controller.h"
 #include "ggtwin/error.h"
 #include "ggtwin/grasp.h"
+#include "ggtwin/grasp_servo.h"
 
 namespace {
+
+using ggtwin::AttemptStage;
 
 enum class Phase { wait_for_grasp, pregrasp, descend, close, lift, done };
 
@@ -32,29 +35,50 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
+AttemptStage stage_of(Phase p) {
+  switch (p) {
+    case Phase::close:
+      return AttemptStage::close;
+    case Phase::lift:
+      return AttemptStage::lift;
+    case Phase::done:
+      return AttemptStage::done;
+    default:
+      return AttemptStage::approach;
+  }
+}
+
 class OpenLoopController final : public ggtwin::Controller {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
     pregrasp_height_m_ = p.get_double("pregrasp_height_m", 0.17);
+    grasp_depth_m_ = p.get_double("grasp_depth_m", 0.02);
+    min_tool_z_m_ = p.get_double("min_tool_z_m", 0.006);
+    width_margin_m_ = p.get_double("width_margin_m", 0.02);
     gain_ = p.get_double("gain", 2.5);
     max_linear_mps_ = p.get_double("max_linear_mps", 0.15);
     max_yaw_radps_ = p.get_double("max_yaw_radps", 1.5);
     tolerance_m_ = p.get_double("tolerance_m", 0.003);
     close_force_n_ = p.get_double("close_force_n", 20.0);
-    close_time_s_ = p.get_double("close_time_s", 1.0);
+    close_time_s_ = p.get_double("close_time_s", 0.8);
+    max_wait_s_ = p.get_double("max_wait_s", 2.0);
+    max_approach_s_ = p.get_double("max_approach_s", 12.0);
     if (!(gain_ > 0.0)) p.fail("gain", "must be positive");
     if (!(tolerance_m_ > 0.0)) p.fail("tolerance_m", "must be positive");
+    if (grasp_depth_m_ < 0.0) p.fail("grasp_depth_m", "must be >= 0");
   }
 
   void begin_attempt(std::uint64_t /*seed*/) override {
     phase_ = Phase::wait_for_grasp;
     have_start_ = false;
+    gave_up_.clear();
   }
 
   ggtwin::ControlCommand update(const ggtwin::Observation& obs) override {
     if (!have_start_) {
       start_height_m_ = obs.T_base_tool.translation().z();
+      start_time_s_ = obs.time_s;
       have_start_ = true;
     }
     ggtwin::ControlCommand cmd;
@@ -63,21 +87,26 @@ class OpenLoopController final : public ggtwin::Controller {
       case Phase::wait_for_grasp:
         if (obs.detection != nullptr && !obs.detection->world_grasps.empty()) {
           target_ = obs.detection->world_grasps.front();
+          target_px_ = obs.detection->image_grasps.front();
+          goal_ = ggtwin::grasp_goal_position(target_.position_m, grasp_depth_m_, min_tool_z_m_);
           phase_ = Phase::pregrasp;
+        } else if (obs.time_s - start_time_s_ > max_wait_s_) {
+          give_up("no grasp detected");
         }
         break;
       case Phase::pregrasp: {
-        const Eigen::Vector3d goal = target_.position_m + Eigen::Vector3d(0, 0, pregrasp_height_m_);
-        cmd = servo(obs, goal);
-        cmd.gripper = ggtwin::GripperCommandKind::width;
-        cmd.gripper_value = std::clamp(target_.width_m, 0.0, obs.gripper.max_width_m);
-        if ((goal - p).norm() < tolerance_m_ && std::abs(yaw_error(obs)) < 0.02)
+        const Eigen::Vector3d pre = goal_ + Eigen::Vector3d(0, 0, pregrasp_height_m_);
+        cmd = servo(obs, pre);
+        open_to_target(cmd, obs);
+        if ((pre - p).norm() < tolerance_m_ &&
+            std::abs(ggtwin::grasp_yaw_error(obs.T_base_tool, target_.angle_rad)) < 0.02)
           phase_ = Phase::descend;
         break;
       }
       case Phase::descend:
-        cmd = servo(obs, target_.position_m);
-        if ((target_.position_m - p).norm() < tolerance_m_ || obs.gripper.in_contact) {
+        cmd = servo(obs, goal_);
+        open_to_target(cmd, obs);
+        if ((goal_ - p).norm() < tolerance_m_ || obs.gripper.in_contact) {
           phase_ = Phase::close;
           close_started_s_ = obs.time_s;
         }
@@ -91,41 +120,69 @@ class OpenLoopController final : public ggtwin::Controller {
       case Phase::lift: {
         const Eigen::Vector3d goal(p.x(), p.y(), start_height_m_);
         cmd = servo(obs, goal);
+        cmd.gripper = ggtwin::GripperCommandKind::width;
+        cmd.gripper_value = 0.0;
+        cmd.gripper_force_limit_n = close_force_n_;
         if (std::abs(start_height_m_ - p.z()) < tolerance_m_) phase_ = Phase::done;
         break;
       }
       case Phase::done:
+        cmd.gripper = ggtwin::GripperCommandKind::width;
+        cmd.gripper_value = 0.0;
+        cmd.gripper_force_limit_n = close_force_n_;
         cmd.finished = true;
         break;
     }
+    if ((phase_ == Phase::pregrasp || phase_ == Phase::descend) &&
+        obs.time_s - start_time_s_ > max_approach_s_)
+      give_up("approach timed out");
     cmd.phase = phase_name(phase_);
+    cmd.stage = stage_of(phase_);
+    cmd.wants_frames = phase_ == Phase::wait_for_grasp;
+    cmd.gave_up_reason = gave_up_;
+    if (phase_ != Phase::wait_for_grasp && gave_up_.empty()) {
+      cmd.target = target_;
+      cmd.target_px = target_px_;
+    }
+    if (!gave_up_.empty()) cmd.finished = true;
     return cmd;
   }
 
  private:
-  // Yaw of the tool's closing axis (x) relative to the grasp axis, wrapped by pi.
-  [[nodiscard]] double yaw_error(const ggtwin::Observation& obs) const {
-    const Eigen::Vector3d x = obs.T_base_tool.linear().col(0);
-    return ggtwin::wrap_grasp_angle(target_.angle_rad - std::atan2(x.y(), x.x()));
+  void give_up(const std::string& why) {
+    gave_up_ = why;
+    phase_ = Phase::done;
   }
 
-  ggtwin::ControlCommand servo(const ggtwin::Observation& obs, const Eigen::Vector3d& goal) const {
+  void open_to_target(ggtwin::ControlCommand& cmd, const ggtwin::Observation& obs) const {
+    cmd.gripper = ggtwin::GripperCommandKind::width;
+    cmd.gripper_value = std::clamp(target_.width_m + width_margin_m_, 0.0, obs.gripper.max_width_m);
+  }
+
+  [[nodiscard]] ggtwin::ControlCommand servo(const ggtwin::Observation& obs,
+                                             const Eigen::Vector3d& goal) const {
     ggtwin::ControlCommand cmd;
     Eigen::Vector3d v = gain_ * (goal - obs.T_base_tool.translation());
     const double n = v.norm();
     if (n > max_linear_mps_) v *= max_linear_mps_ / n;
     cmd.v_base_tool.linear_mps = v;
     cmd.v_base_tool.angular_radps.z() =
-        std::clamp(gain_ * yaw_error(obs), -max_yaw_radps_, max_yaw_radps_);
+        std::clamp(gain_ * ggtwin::grasp_yaw_error(obs.T_base_tool, target_.angle_rad),
+                   -max_yaw_radps_, max_yaw_radps_);
     return cmd;
   }
 
-  double pregrasp_height_m_ = 0.17, gain_ = 2.5, max_linear_mps_ = 0.15, max_yaw_radps_ = 1.5;
-  double tolerance_m_ = 0.003, close_force_n_ = 20.0, close_time_s_ = 1.0;
+  double pregrasp_height_m_ = 0.17, grasp_depth_m_ = 0.02, min_tool_z_m_ = 0.006;
+  double width_margin_m_ = 0.02, gain_ = 2.5, max_linear_mps_ = 0.15, max_yaw_radps_ = 1.5;
+  double tolerance_m_ = 0.003, close_force_n_ = 20.0, close_time_s_ = 0.8;
+  double max_wait_s_ = 2.0, max_approach_s_ = 12.0;
   Phase phase_ = Phase::wait_for_grasp;
   ggtwin::WorldGrasp target_;
+  ggtwin::ImageGrasp target_px_;
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   bool have_start_ = false;
-  double start_height_m_ = 0.0, close_started_s_ = 0.0;
+  double start_height_m_ = 0.0, start_time_s_ = 0.0, close_started_s_ = 0.0;
+  std::string gave_up_;
 };
 
 }  // namespace

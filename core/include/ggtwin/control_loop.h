@@ -8,6 +8,7 @@
 
 #include "ggtwin/controller.h"
 #include "ggtwin/rig.h"
+#include "ggtwin/safety_limits.h"
 
 namespace ggtwin {
 
@@ -25,12 +26,20 @@ class ControlLoop {
   ControlLoop(Rig& rig, double control_rate_hz);
   CycleReport cycle();
   [[nodiscard]] double period_s() const { return period_s_; }
+  // Kinematic error (paper Sec. VI-D): the arm receives v_c = v * (I + C) for the
+  // linear velocity (v a row vector), C drawn once per attempt. Identity: none.
+  void set_linear_velocity_error(const Eigen::Matrix3d& I_plus_C) { I_plus_C_ = I_plus_C; }
+  // The scenario's safety limits, applied to every twist before it reaches the arm.
+  [[nodiscard]] SafetyLimits& safety() { return safety_; }
 
  private:
   void advance_time();
   Rig& rig_;
   double period_s_;
   double next_tick_s_ = 0.0;
+  SafetyLimits safety_;
+  bool wants_frames_ = true;  // the controller's last word on frames
+  Eigen::Matrix3d I_plus_C_ = Eigen::Matrix3d::Identity();
 };
 
 }  // namespace ggtwin

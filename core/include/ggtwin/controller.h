@@ -23,6 +23,11 @@ struct Observation {
 
 enum class GripperCommandKind { none, velocity, width };
 
+// Where an attempt stands, for protocols that judge it (the lift test starts when a
+// controller enters `lift`) and for logs. Every controller reports one.
+enum class AttemptStage { approach, close, lift, done };
+const char* to_string(AttemptStage stage);
+
 struct ControlCommand {
   Twist v_base_tool;
   GripperCommandKind gripper = GripperCommandKind::none;
@@ -30,6 +35,17 @@ struct ControlCommand {
   double gripper_force_limit_n = 0.0;  // for width commands
   bool finished = false;               // the attempt is over (grasped and lifted, or gave up)
   std::string phase;                   // human-readable state, e.g. "approach"
+  AttemptStage stage = AttemptStage::approach;
+  // Whether the controller still looks at frames; when false the loop neither grabs
+  // nor detects (an open-loop controller needs one frame, a closed loop stops at the
+  // camera's minimum range), which saves rendering and inference in the twin.
+  bool wants_frames = true;
+  // The grasp the controller is going for, once it has one (logs, reports): in the
+  // base frame, and in the pixels of the frame it last updated it from.
+  std::optional<WorldGrasp> target;
+  std::optional<ImageGrasp> target_px;
+  // Why the attempt ended without a grasp, when the controller gave up ("" otherwise).
+  std::string gave_up_reason;
 };
 
 class Controller : public Plugin {

@@ -103,6 +103,10 @@ class Params {
 // shared_data_dir(). An undefined variable is an InputError.
 std::string expand_env(const std::string& text);
 
+// A deep copy of a tree with every node unused: one run's plugins can then be built
+// many times (and on several threads) from one scenario, each checking its own keys.
+ParamNodePtr clone_tree(const ParamNodePtr& node);
+
 // Parses YAML into a ParamNode tree. Syntax errors become ConfigError "file:line:col: ...".
 ParamNodePtr parse_yaml_tree(const std::string& text, const std::string& file_label);
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "ggtwin/params.h"
 #include "ggtwin/scenario.h"
@@ -20,6 +21,9 @@ class PluginRegistry;
 struct RunOptions {
   std::filesystem::path out_dir;  // empty: results only printed
   std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> trials;  // attempts per object (runs for clutter)
+  int threads = 0;                     // parallel attempts; 0: one per core
+  std::vector<std::string> objects;    // restrict the object set to these names
 };
 
 struct RunContext {
@@ -35,6 +39,12 @@ class Protocol {
   virtual ~Protocol();
   // Reads its parameters; unknown keys are refused after this returns.
   virtual void configure(const Params& params) = 0;
+  // The same with the scenario and the command line, for protocols whose settings
+  // depend on them (object lists, --trials); by default the one above.
+  virtual void configure_for_run(const Params& params, const Scenario& /*scenario*/,
+                                 const RunOptions& /*options*/) {
+    configure(params);
+  }
   // Runs; returns the process exit code (0 success).
   virtual int run(RunContext& context) = 0;
 };

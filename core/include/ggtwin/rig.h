@@ -40,6 +40,7 @@ class Rig {
   [[nodiscard]] World* world() const;
   [[nodiscard]] const Clock& clock() const;
   [[nodiscard]] std::string plugin_name(PluginKind kind) const;
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
 
  private:
   void build(const PluginRegistry& registry, std::uint64_t seed);

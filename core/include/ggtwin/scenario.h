@@ -11,6 +11,7 @@
 
 #include "ggtwin/params.h"
 #include "ggtwin/plugin_kind.h"
+#include "ggtwin/safety_limits.h"
 
 namespace ggtwin {
 
@@ -31,6 +32,7 @@ struct Scenario {
   std::string protocol;    // protocol.kind
   Params protocol_params;  // protocol map without "kind"
   std::map<PluginKind, RoleBinding> roles;
+  SafetyConfig safety;  // the top-level `safety:` map, applied to every arm command
   ParamNodePtr root;
 
   [[nodiscard]] const RoleBinding* role(PluginKind kind) const;

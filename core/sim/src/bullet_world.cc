@@ -400,10 +400,10 @@ std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
       const btVector3 o = b.rigid->getWorldTransform().getOrigin();
       if (w.contains(Eigen::Vector2d(o.x(), o.y()), -0.01)) continue;
       const double ux = uniform01(rng), uy = uniform01(rng), yaw = 2 * M_PI * uniform01(rng);
-      const Eigen::Vector3d to(w.center_xy_m.x() + (ux - 0.5) * 0.5 * w.size_xy_m.x(),
-                               w.center_xy_m.y() + (uy - 0.5) * 0.5 * w.size_xy_m.y(),
-                               config_.table_top_z_m + config_.drop_height_m +
-                                   b.shape->bounding_radius_m);
+      const Eigen::Vector3d to(
+          w.center_xy_m.x() + (ux - 0.5) * 0.5 * w.size_xy_m.x(),
+          w.center_xy_m.y() + (uy - 0.5) * 0.5 * w.size_xy_m.y(),
+          config_.table_top_z_m + config_.drop_height_m + b.shape->bounding_radius_m);
       perturb_object(id, to - Eigen::Vector3d(o.x(), o.y(), o.z()),
                      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
       moved = true;

@@ -95,7 +95,7 @@ struct GraspCollisionChecker::Impl {
         std::vector<btVector3> pts;
         for (int i = 0; i < h.getNumPoints(); ++i) pts.push_back(h.getScaledPoint(i));
         if (hc.compute(&pts[0].x(), static_cast<int>(sizeof(btVector3)),
-                       static_cast<int>(pts.size()), 0, 0) <= 0 ||
+                       static_cast<int>(pts.size()), 0, 0) < 0 ||
             hc.faces.size() == 0)
           throw InputError("grasp collision: degenerate convex hull of '" + o.name + "'");
         auto verts = std::make_shared<std::vector<Eigen::Vector3d>>();

@@ -56,6 +56,8 @@ Sr300Options Sr300Options::from_params(const Params& p) {
   o.projector_shadow = p.get_bool("projector_shadow", o.projector_shadow);
   o.emitter_baseline_m = p.get_double("emitter_baseline_m", o.emitter_baseline_m);
   o.drop_probability = p.get_double("drop_probability", o.drop_probability);
+  o.threads = static_cast<int>(p.get_int("model_threads", o.threads));
+  if (o.threads != 1 && o.threads != 2) p.fail("model_threads", "must be 1 or 2");
   o.latency_s = p.get_double("latency_s", o.latency_s);
   if (!(o.min_range_m >= 0.0)) p.fail("min_range_m", "must be >= 0");
   if (!(o.max_range_m > o.min_range_m)) p.fail("max_range_m", "must be above min_range_m");
@@ -88,7 +90,11 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
   auto at = [W](int v, int u) { return static_cast<std::size_t>(v) * W + u; };
   // Every pass writes only the pixels of its own rows (gather form), so rows are split
   // between two threads.
-  auto parallel_rows = [H](auto&& f) {
+  auto parallel_rows = [H, &o](auto&& f) {
+    if (o.threads < 2) {
+      f(0, H);
+      return;
+    }
     const int mid = H / 2;
     std::thread t([&] { f(mid, H); });
     f(0, mid);

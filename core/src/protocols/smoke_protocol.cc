@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ggtwin/atomic_file.h"
+#include "ggtwin/error.h"
 #include "ggtwin/control_loop.h"
 #include "ggtwin/npy.h"
 #include "ggtwin/plugin_registry.h"
@@ -27,6 +28,8 @@ class SmokeProtocol final : public Protocol {
   }
 
   int run(RunContext& ctx) override {
+    if (ctx.options.trials || !ctx.options.objects.empty())
+      throw InputError("the smoke protocol runs one attempt: --trials and --objects do not apply");
     Rig rig(ctx.scenario, ctx.registry, ctx.seed);
     nlohmann::json summary;
     summary["scenario"] = ctx.scenario.name;

@@ -5,6 +5,7 @@
 
 #include "ggcnn/architectures.h"
 #include "ggcnn/dnnl_network.h"
+#include "ggcnn/grasp_inference.h"
 #include "ggcnn/model_loader.h"
 #include "ggcnn/threading.h"
 #include "ggtwin/depth_preprocess.h"
@@ -20,11 +21,20 @@ double ms_since(Clock::time_point t0) {
 }
 
 std::filesystem::path default_weights(ggcnn::Architecture a) {
-  // Until the project ships its own model, the official Cornell weights are read
-  // from the shared data folder (never copied into the repo).
-  return a == ggcnn::Architecture::ggcnn
-             ? "${GGTWIN_SHARED_DATA}/weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt"
-             : "${GGTWIN_SHARED_DATA}/weights/ggcnn2_cornell/epoch_50_cornell_statedict.pt";
+  // GG-CNN: the model the project trained itself in the twin and ships (README: "The
+  // shipped model"), from the source tree in a build, else the install prefix; the
+  // official Cornell weights from the shared data folder (read, never copied) where
+  // it is missing, and for GG-CNN2, which has no shipped model.
+  if (a == ggcnn::Architecture::ggcnn) {
+    for (const char* dir : {GGTWIN_SOURCE_MODEL_DIR, GGTWIN_INSTALL_MODEL_DIR}) {
+      const std::filesystem::path f = std::filesystem::path(dir) / "ggcnn_twin.ggcnn";
+      if (std::filesystem::exists(f)) return f;
+    }
+    return ggtwin::expand_env(
+        "${GGTWIN_SHARED_DATA}/weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt");
+  }
+  return ggtwin::expand_env(
+      "${GGTWIN_SHARED_DATA}/weights/ggcnn2_cornell/epoch_50_cornell_statedict.pt");
 }
 
 class GgcnnDetector final : public ggtwin::GraspDetector {
@@ -41,8 +51,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     }
     const std::filesystem::path model_path =
         p.has("model") ? p.get_path("model")
-                       : std::filesystem::path(ggtwin::expand_env(
-                             default_weights(arch.value_or(ggcnn::Architecture::ggcnn)).string()));
+                       : default_weights(arch.value_or(ggcnn::Architecture::ggcnn));
     crop_px_ = static_cast<int>(p.get_int("crop_px", 400));
     post_.q_sigma_px = p.get_double("q_sigma_px", 2.0);
     post_.angle_sigma_px = p.get_double("angle_sigma_px", 2.0);
@@ -66,28 +75,21 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     if (!network_) throw std::logic_error("ggcnn detector used before configure()");
     const auto t0 = Clock::now();
     const ggtwin::CropWindow window = ggtwin::centred_crop(frame.image, crop_px_, input_size_);
-    const ggtwin::PreparedDepth in = ggtwin::prepare_depth(frame.image, window);
+    // The pipeline shared with `ggtwin eval` and training's validation.
+    ggcnn::GraspInference inf = ggcnn::infer_grasps(*network_, frame.image, window, post_);
     ggtwin::Detection det;
-    det.stage_ms["preprocess"] = ms_since(t0);
-
-    const auto t1 = Clock::now();
-    network_->forward(in.network_in.data(), input_size_, outputs_);
-    det.stage_ms["network"] = ms_since(t1);
-
-    const auto t2 = Clock::now();
-    det.raw.size = outputs_.size;
-    det.raw.q = outputs_.q;
-    det.raw.cos2phi = outputs_.cos2phi;
-    det.raw.sin2phi = outputs_.sin2phi;
-    det.raw.width = outputs_.width;
-    det.map = ggtwin::postprocess(det.raw, post_);
+    det.stage_ms["preprocess"] = inf.preprocess_ms;
+    det.stage_ms["network"] = inf.network_ms;
+    det.stage_ms["postprocess"] = inf.postprocess_ms;
+    det.raw = std::move(inf.raw);
+    det.map = std::move(inf.map);
     det.crop_row0 = window.row0;
     det.crop_col0 = window.col0;
     det.crop_size = window.size;
-    det.stage_ms["postprocess"] = ms_since(t2);
+    const ggtwin::PreparedDepth& in = inf.prepared;
 
     const auto t3 = Clock::now();
-    for (const ggtwin::ImageGrasp& g : ggtwin::grasps_from_map(det.map, post_.peaks)) {
+    for (const ggtwin::ImageGrasp& g : inf.grasps) {
       const double depth_m =
           in.depth_m[det.map.index(static_cast<int>(g.v_px), static_cast<int>(g.u_px))];
       ggtwin::ImageGrasp gi = g;  // network pixels -> the frame's pixels
@@ -106,7 +108,6 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
 
  private:
   std::unique_ptr<ggcnn::DnnlNetwork> network_;
-  ggcnn::RawOutputs outputs_;
   ggcnn::Architecture arch_ = ggcnn::Architecture::ggcnn;
   ggtwin::PostprocessOptions post_;
   int crop_px_ = 400;

@@ -45,6 +45,7 @@ struct Sr300Options {
   double emitter_baseline_m = 0.02;  // signed: emitter at +x (right) of the depth camera
   double drop_probability = 0.0;     // fault tests: frames lost
   double latency_s = 0.0;            // fault tests: delay before a frame is available
+  int threads = 2;                   // rows split over this many threads (1: one core per camera)
 
   // No noise, quantisation, edge or shadow invalidation, drops or latency; the range
   // limits and no-return surfaces stay (they are what the camera measures at all).
@@ -52,7 +53,8 @@ struct Sr300Options {
   // Reads: imperfections (bool, default true: false = ideal()), min_range_m,
   // max_range_m, noise, noise_sigma_base_m, noise_sigma_quadratic_per_m2, depth_unit_m,
   // edge_invalidation, edge_threshold_m, edge_width_px, projector_shadow,
-  // emitter_baseline_m, drop_probability, latency_s. Bad values -> ConfigError.
+  // emitter_baseline_m, drop_probability, latency_s, model_threads. Bad values ->
+  // ConfigError.
   static Sr300Options from_params(const Params& params);
 };
 

@@ -1,0 +1,134 @@
+// `ggtwin datagen --out DIR [--images N] [--seed S] [--threads T] [--objects SETS] ...`:
+// a physics-labelled grasp dataset from the twin (core/sim/src/datagen/DATAGEN.md), with
+// a progress line on stderr and a summary (labelled grasps/s, positive rate) on stdout.
+// `ggtwin datagen --export jacquard --from DIR --out DIR2` converts a finished dataset
+// to Jacquard files instead.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "ggtwin/error.h"
+#include "ggtwin/sim/datagen/dataset_generator.h"
+#include "ggtwin/sim/datagen/jacquard_export.h"
+
+namespace ggtwin::cli {
+namespace {
+
+struct DatagenArgs {
+  std::string out, from, exporter, objects = "procedural,household,adversarial";
+  std::string scene = "mixed", renderer = "auto", robot;
+  std::size_t images = 100;
+  std::uint64_t seed = 1;
+  int threads = 1, grasps = 24, crop = 400;
+  bool quiet = false;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string clock_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
+  const auto s = static_cast<long>(std::lround(seconds));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+// One progress line: on a terminal rewritten in place, else a line every 10th image.
+void report_progress(const sim::datagen::DatagenProgress& p, bool tty) {
+  const std::size_t made = p.done - p.resumed_from;
+  const bool last = p.done == p.total;
+  if (!tty && !last && made % 10 != 0 && made != 1) return;
+  const double per_image_s = made > 0 ? p.elapsed_s / static_cast<double>(made) : NAN;
+  const double eta_s = per_image_s * static_cast<double>(p.total - p.done);
+  const double pos_rate = p.elapsed_s > 0 ? static_cast<double>(p.positives) / p.elapsed_s : 0.0;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "datagen: %zu/%zu images, %zu grasps tried, %zu positive (%.2f/s), ETA %s", p.done,
+                p.total, p.grasps, p.positives, pos_rate, clock_text(eta_s).c_str());
+  std::cerr << (tty ? "\r" : "") << line << (tty && !last ? "" : "\n") << std::flush;
+}
+
+int run_export(const DatagenArgs& a) {
+  if (a.exporter != "jacquard")
+    throw InputError("--export: unknown format '" + a.exporter + "' (jacquard)");
+  if (a.from.empty()) throw InputError("--export jacquard needs --from DIR (a ggtwin dataset)");
+  if (a.out.empty()) throw InputError("--out: no output folder given");
+  const auto r = sim::datagen::export_jacquard(a.from, a.out);
+  std::cout << "exported " << r.images << " images, " << r.positives
+            << " positive grasps to Jacquard files in " << a.out << "\n";
+  return kExitOk;
+}
+
+int run_datagen(const DatagenArgs& a) {
+  if (!a.exporter.empty() || !a.from.empty()) return run_export(a);
+  sim::datagen::DatagenOptions o;
+  o.out_dir = a.out;
+  o.images = a.images;
+  o.seed = a.seed;
+  o.threads = a.threads;
+  o.objects = split_list(a.objects);
+  o.scene = a.scene;
+  o.renderer = a.renderer;
+  o.robot_urdf = a.robot;
+  o.image.candidates.count = a.grasps;
+  if (a.crop < 0) throw InputError("--crop: must not be negative");
+  o.image.crop_px = a.crop;
+  const bool tty = !a.quiet && isatty(STDERR_FILENO) == 1;
+  const auto summary = sim::datagen::generate_dataset(o, [&](const auto& p) {
+    if (!a.quiet) report_progress(p, tty);
+  });
+  const auto& p = summary.progress;
+  const std::size_t made = p.done - p.resumed_from;
+  const double rate = p.elapsed_s > 0 ? static_cast<double>(p.grasps) / p.elapsed_s : 0.0;
+  const double positive_rate =
+      p.grasps > 0 ? static_cast<double>(p.positives) / static_cast<double>(p.grasps) : 0.0;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "datagen: %zu images in %s (%zu new, resumed at %zu, renderer %s); this run: %zu "
+                "grasps labelled (%.1f/s), %zu positive (%.1f %%), %zu collision negatives",
+                p.done, a.out.c_str(), made, p.resumed_from, summary.renderer.c_str(), p.grasps,
+                rate, p.positives, 100.0 * positive_rate, p.collisions);
+  std::cout << line << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_datagen_command(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<DatagenArgs>();
+  CLI::App* c = app.add_subcommand(
+      "datagen", "Generate a physics-labelled grasp dataset from the twin (ggtwin format)");
+  c->add_option("--out", args->out, "Output folder (resumed when it holds the same dataset)");
+  c->add_option("--images", args->images, "Images in the dataset")->capture_default_str();
+  c->add_option("--seed", args->seed, "Dataset seed (image i depends on seed and i only)")
+      ->capture_default_str();
+  c->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
+  c->add_option("--objects", args->objects,
+                "Comma-separated object sources: set names (objects/<set>.yaml), manifest "
+                "files (*.yaml), procedural (random shapes), none (bare table)")
+      ->capture_default_str();
+  c->add_option("--scene", args->scene, "mixed, singulated or clutter")->capture_default_str();
+  c->add_option("--grasps-per-image", args->grasps, "Candidate grasps labelled per image")
+      ->capture_default_str();
+  c->add_option("--crop", args->crop, "Stored centred square (px) of the 640x480 frame; 0: all")
+      ->capture_default_str();
+  c->add_option("--renderer", args->renderer, "auto, egl or raycast")->capture_default_str();
+  c->add_option("--robot", args->robot, "URDF with the KG-2 gripper (default: mico_kg2.urdf)");
+  c->add_option("--export", args->exporter,
+                "Convert the dataset at --from to this format in --out instead (jacquard)");
+  c->add_option("--from", args->from, "With --export: the ggtwin dataset to convert");
+  c->add_flag("--quiet", args->quiet, "No progress lines");
+  c->callback([args, &run] { run = [args] { return run_datagen(*args); }; });
+}
+
+}  // namespace ggtwin::cli

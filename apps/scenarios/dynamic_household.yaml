@@ -1,0 +1,25 @@
+# Paper Sec. VI-B: the object is moved once during each attempt by at least 100 mm and 25 deg; closed loop (the paper runs no open-loop baseline here).
+# ggtwin run apps/scenarios/dynamic_household.yaml --out out/dynamic_household [--trials N] [--objects a,b]
+name: dynamic_household
+seed: 1
+protocol:
+  kind: dynamic
+  object_sets: [household]
+  trials: 10
+  controllers: [closed_loop]
+world:
+  plugin: sim_world
+  placement: none  # the protocol drops the objects of each attempt
+camera:
+  plugin: sim_camera
+  render_robot: false
+  model_threads: 1  # one core per attempt
+arm:
+  plugin: sim_arm
+  start_xyz_m: [0.45, 0.0, 0.32]  # camera about 400 mm above the table
+gripper: sim_gripper
+detector:
+  plugin: ggcnn
+  threads: 1  # one core per attempt; attempts run in parallel (--threads)
+  top_k: 3    # the closed loop tracks the three highest local maxima
+controller: closed_loop

@@ -1,0 +1,25 @@
+# Paper Sec. VI-A: static grasping of the adversarial (Dex-Net) objects, 10 attempts per object, each after a fresh box-drop placement; open and closed loop.
+# ggtwin run apps/scenarios/static_adversarial.yaml --out out/static_adversarial [--trials N] [--objects a,b]
+name: static_adversarial
+seed: 1
+protocol:
+  kind: static
+  object_sets: [adversarial]
+  trials: 10
+  controllers: [open_loop, closed_loop]
+world:
+  plugin: sim_world
+  placement: none  # the protocol drops the objects of each attempt
+camera:
+  plugin: sim_camera
+  render_robot: false
+  model_threads: 1  # one core per attempt
+arm:
+  plugin: sim_arm
+  start_xyz_m: [0.45, 0.0, 0.32]  # camera about 400 mm above the table
+gripper: sim_gripper
+detector:
+  plugin: ggcnn
+  threads: 1  # one core per attempt; attempts run in parallel (--threads)
+  top_k: 3    # the closed loop tracks the three highest local maxima
+controller: closed_loop

@@ -1,0 +1,57 @@
+// One random scene of a generated dataset: the objects (from manifests and procedural
+// shapes), their settled poses after a box drop, and the camera pose. The scene is
+// what the depth frame shows and what every grasp trial of the image starts from.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ggtwin/sim/bullet_world.h"
+#include "ggtwin/sim/datagen/datagen_random.h"
+#include "ggtwin/sim/object_spec.h"
+
+namespace ggtwin::sim::datagen {
+
+// singulated: one object; clutter: 3-8; mixed: singulated with singulated_probability;
+// bare: an empty table (no graspable pixel: a check that negatives stay negative).
+enum class SceneKind { mixed, singulated, clutter, bare };
+SceneKind parse_scene_kind(const std::string& name);  // InputError for an unknown name
+std::string scene_kind_name(SceneKind kind);
+
+struct SceneOptions {
+  SceneKind kind = SceneKind::mixed;
+  std::vector<ObjectSpec> manifest_objects;  // drawn uniformly (empty: procedural only)
+  bool procedural = true;                    // random shapes (procedural_objects.h)
+  double procedural_fraction = 0.7;          // of the objects, when both kinds are on
+  double singulated_probability = 0.4;
+  int clutter_min = 3, clutter_max = 8;
+  // Camera: optical centre this high above the table, its axis tilted up to max_tilt
+  // from the vertical through an aim point near an object, rolled at random about it.
+  double camera_height_min_m = 0.27, camera_height_max_m = 0.50;
+  double camera_max_tilt_rad = 8.0 * M_PI / 180.0;
+  double aim_jitter_m = 0.02;
+};
+
+struct Scene {
+  std::vector<ObjectSpec> objects;                // in the order they were dropped
+  std::vector<Eigen::Isometry3d> T_base_objects;  // settled poses, same order
+  Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
+  SceneKind kind = SceneKind::bare;  // singulated, clutter or bare
+};
+
+// Draws the objects, drops them in a fresh BulletWorld (config `world`) and picks the
+// camera, all from `rng`. Objects that left the table while settling are dropped from
+// the scene.
+Scene make_scene(const SceneOptions& options, const BulletWorldConfig& world, Rng& rng);
+
+// A fresh world (config `world`) holding the scene's objects at their settled poses;
+// with max_distance_m > 0 only those whose origin lies within that horizontal distance
+// of near_xy_m (a grasp trial needs its neighbourhood only).
+std::unique_ptr<BulletWorld> build_scene_world(const Scene& scene, const BulletWorldConfig& world,
+                                               const Eigen::Vector2d& near_xy_m = {0, 0},
+                                               double max_distance_m = 0.0);
+
+}  // namespace ggtwin::sim::datagen

@@ -1,0 +1,52 @@
+// `ggtwin datagen`: a physics-labelled grasp dataset in the ggtwin format
+// (ggtwin/dataset/ggtwin_format.h), made by worker threads that take image indices; the
+// calling thread writes finished images in index order and advances the manifest's
+// count over the contiguous completed prefix only, so a stopped run leaves a valid
+// dataset and a rerun resumes at its count. Image i depends on (seed, i) only: the
+// files are the same for any thread count.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ggtwin/sim/datagen/image_generator.h"
+
+namespace ggtwin::sim::datagen {
+
+struct DatagenOptions {
+  std::filesystem::path out_dir;
+  std::size_t images = 100;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  // Object sources: set names (<objects_dir>/<set>.yaml), manifest files (a path ending
+  // in .yaml), "procedural" (random shapes) or "none" (bare table).
+  std::vector<std::string> objects = {"procedural", "household", "adversarial"};
+  std::string scene = "mixed";       // mixed | singulated | clutter (bare with objects none)
+  std::string renderer = "auto";     // auto (egl, else raycast) | egl | raycast
+  std::filesystem::path robot_urdf;  // default: default_robot_urdf()
+  ImageOptions image;                // its scene.kind / objects / renderer are set from above
+};
+
+struct DatagenProgress {
+  std::size_t done = 0, total = 0;                        // images in the dataset now / asked for
+  std::size_t resumed_from = 0;                           // images there before this run
+  std::size_t grasps = 0, positives = 0, collisions = 0;  // labelled by this run
+  double elapsed_s = 0.0;                                 // wall time of this run
+};
+
+struct DatagenSummary {
+  DatagenProgress progress;
+  std::string renderer;  // the backend used
+};
+
+// Checks the options (InputError naming the bad one), resumes a dataset with the same
+// settings and seed at out_dir (InputError if out_dir holds another dataset), generates
+// up to `images`, calling `on_image` after each commit (on the calling thread).
+DatagenSummary generate_dataset(const DatagenOptions& options,
+                                const std::function<void(const DatagenProgress&)>& on_image = {});
+
+}  // namespace ggtwin::sim::datagen

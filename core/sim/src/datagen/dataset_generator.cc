@@ -1,0 +1,219 @@
+#include "ggtwin/sim/datagen/dataset_generator.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "ggtwin/dataset/ggtwin_format.h"
+#include "ggtwin/error.h"
+#include "ggtwin/sim/object_manifest.h"
+
+namespace ggtwin::sim::datagen {
+namespace {
+
+using nlohmann::json;
+
+bool is_manifest_path(const std::string& token) {
+  return token.find('/') != std::string::npos ||
+         (token.size() > 5 && token.substr(token.size() - 5) == ".yaml");
+}
+
+// Fills the scene's object sources from the --objects tokens.
+void resolve_objects(const std::vector<std::string>& tokens, SceneOptions& scene) {
+  if (tokens.empty()) throw InputError("--objects: no object set given");
+  scene.procedural = false;
+  scene.manifest_objects.clear();
+  bool none = false;
+  for (const std::string& t : tokens) {
+    if (t == "procedural") {
+      scene.procedural = true;
+    } else if (t == "none") {
+      none = true;
+    } else {
+      std::filesystem::path file =
+          is_manifest_path(t) ? std::filesystem::path(t) : default_objects_dir() / (t + ".yaml");
+      if (!std::filesystem::is_regular_file(file))
+        throw InputError("--objects: unknown object set '" + t + "' (no " + file.string() + ")");
+      const ObjectManifest m = load_object_manifest(file);
+      scene.manifest_objects.insert(scene.manifest_objects.end(), m.objects.begin(),
+                                    m.objects.end());
+    }
+  }
+  if (none && tokens.size() > 1) throw InputError("--objects: 'none' (bare table) stands alone");
+  if (none) scene.kind = SceneKind::bare;
+}
+
+std::string resolve_renderer(const std::string& name) {
+  if (name != "auto" && name != "egl" && name != "raycast")
+    throw InputError("--renderer: unknown backend '" + name + "' (auto, egl or raycast)");
+  if (name != "auto") return name;
+  try {
+    DepthRendererOptions o;
+    o.backend = "egl";
+    (void)make_depth_renderer(o);
+    return "egl";
+  } catch (const InputError&) {
+    return "raycast";
+  }
+}
+
+// What decides the images' content: a dataset resumes only with the same settings.
+json settings_json(const DatagenOptions& o, const ImageOptions& io) {
+  return json{{"objects", o.objects},
+              {"scene", o.scene},
+              {"renderer", io.renderer},
+              {"image_size_px", {io.image_width_px, io.image_height_px}},
+              {"crop_px", io.crop_px},
+              {"grasps_per_image", io.candidates.count},
+              {"grasp_depth_m", io.candidates.grasp_depth_m},
+              {"max_opening_m", io.candidates.max_opening_m},
+              {"force_limit_n", io.trial.force_limit_n},
+              {"lift_m", io.trial.lift_m},
+              {"camera_height_m", {io.scene.camera_height_min_m, io.scene.camera_height_max_m}},
+              {"imperfections", io.camera.noise}};
+}
+
+struct Totals {
+  std::size_t grasps = 0, positives = 0, collisions = 0;
+};
+
+std::string manifest_meta(std::uint64_t seed, const json& settings, const Totals& t) {
+  return json{
+      {"generator", "ggtwin datagen"},
+      {"seed", seed},
+      {"settings", settings},
+      {"totals",
+       {{"grasps", t.grasps}, {"positives", t.positives}, {"collision_negatives", t.collisions}}}}
+      .dump();
+}
+
+// Images already complete at `dir` (0 for none), refusing another dataset's folder.
+std::size_t existing_count(const std::filesystem::path& dir, std::uint64_t seed,
+                           const json& settings, Totals& totals) {
+  if (!std::filesystem::exists(dir / "dataset.json")) return 0;
+  const dataset::GgtwinManifest m = dataset::read_ggtwin_manifest(dir);
+  const json meta = json::parse(m.meta_json);
+  if (!meta.contains("seed") || meta["seed"] != seed || !meta.contains("settings") ||
+      meta["settings"] != settings) {
+    throw InputError(dir.string() +
+                     " holds a dataset made with another seed or other settings; use another --out "
+                     "(or the same options to resume it)");
+  }
+  if (meta.contains("totals")) {
+    const json& t = meta["totals"];
+    totals.grasps = t.value("grasps", std::size_t{0});
+    totals.positives = t.value("positives", std::size_t{0});
+    totals.collisions = t.value("collision_negatives", std::size_t{0});
+  }
+  return m.count;
+}
+
+}  // namespace
+
+DatagenSummary generate_dataset(const DatagenOptions& options,
+                                const std::function<void(const DatagenProgress&)>& on_image) {
+  if (options.out_dir.empty()) throw InputError("--out: no output folder given");
+  if (std::filesystem::exists(options.out_dir) && !std::filesystem::is_directory(options.out_dir))
+    throw InputError("--out: " + options.out_dir.string() + " exists and is not a folder");
+  if (options.images < 1 || options.images > 1000000)
+    throw InputError("--images: must be in [1, 1000000]");
+  if (options.threads < 1 || options.threads > 256)
+    throw InputError("--threads: must be in [1, 256]");
+  if (options.image.candidates.count < 1 || options.image.candidates.count > 1000)
+    throw InputError("--grasps-per-image: must be in [1, 1000]");
+
+  ImageOptions io = options.image;
+  io.scene.kind = parse_scene_kind(options.scene);
+  if (io.scene.kind == SceneKind::bare)
+    throw InputError("--scene: use --objects none for a bare table");
+  resolve_objects(options.objects, io.scene);
+  io.renderer = resolve_renderer(options.renderer);
+  const std::filesystem::path urdf =
+      options.robot_urdf.empty() ? default_robot_urdf() : options.robot_urdf;
+  if (!std::filesystem::is_regular_file(urdf))
+    throw InputError("--robot: no URDF at " + urdf.string());
+  const RobotModel robot = RobotModel::from_urdf_file(urdf);
+
+  const json settings = settings_json(options, io);
+  Totals totals;
+  const std::size_t start = existing_count(options.out_dir, options.seed, settings, totals);
+  DatagenSummary summary;
+  summary.renderer = io.renderer;
+  DatagenProgress& p = summary.progress;
+  p.total = options.images;
+  p.done = p.resumed_from = std::min(start, options.images);
+  if (start >= options.images) return summary;
+  std::filesystem::create_directories(options.out_dir);
+
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::map<std::size_t, GeneratedImage> finished;
+  std::exception_ptr failure;
+  std::atomic<std::size_t> next{start};
+  std::atomic<bool> stop{false};
+  int running = 0;
+  const auto worker = [&] {
+    try {
+      ImageGenerator gen(io, robot);
+      for (std::size_t i = next++; i < options.images && !stop; i = next++) {
+        GeneratedImage img = gen.generate(options.seed, i);
+        std::lock_guard lock(mutex);
+        finished.emplace(i, std::move(img));
+        ready.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+    }
+    std::lock_guard lock(mutex);
+    --running;
+    ready.notify_all();
+  };
+  const int thread_count = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(options.threads), options.images - start));
+  std::vector<std::thread> threads;
+  running = thread_count;
+  for (int t = 0; t < thread_count; ++t) threads.emplace_back(worker);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::exception_ptr write_failure;
+  try {
+    for (std::size_t i = start; i < options.images; ++i) {
+      GeneratedImage img;
+      {
+        std::unique_lock lock(mutex);
+        ready.wait(lock, [&] { return finished.count(i) > 0 || failure || running == 0; });
+        if (finished.count(i) == 0) break;  // a worker failed (or stopped) before image i
+        img = std::move(finished.at(i));
+        finished.erase(i);
+      }
+      dataset::write_ggtwin_image(options.out_dir, i, img.image);
+      totals.grasps += static_cast<std::size_t>(img.stats.grasps);
+      totals.positives += static_cast<std::size_t>(img.stats.positives);
+      totals.collisions += static_cast<std::size_t>(img.stats.collisions);
+      dataset::write_ggtwin_manifest(options.out_dir, i + 1,
+                                     manifest_meta(options.seed, settings, totals));
+      p.done = i + 1;
+      p.grasps += static_cast<std::size_t>(img.stats.grasps);
+      p.positives += static_cast<std::size_t>(img.stats.positives);
+      p.collisions += static_cast<std::size_t>(img.stats.collisions);
+      p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (on_image) on_image(p);
+    }
+  } catch (...) {
+    write_failure = std::current_exception();
+  }
+  stop = true;
+  for (auto& t : threads) t.join();
+  if (write_failure) std::rethrow_exception(write_failure);
+  if (failure) std::rethrow_exception(failure);
+  return summary;
+}
+
+}  // namespace ggtwin::sim::datagen

@@ -1,0 +1,114 @@
+#include "ggtwin/sim/datagen/image_generator.h"
+
+#include <algorithm>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "ggtwin/error.h"
+#include "ggtwin/sim/grasp_collision.h"
+#include "ggtwin/sim/object_manifest.h"
+#include "ggtwin/sim/render_mesh.h"
+
+namespace ggtwin::sim::datagen {
+namespace {
+
+// Driver start-up is not guaranteed thread-safe: renderers are made one at a time.
+std::mutex renderer_start_mutex;
+
+// The centred crop_px square of `depth` and the intrinsics of that crop.
+void crop_centre(DepthImage& depth, CameraIntrinsics& K, int crop_px) {
+  if (crop_px <= 0 || (crop_px >= depth.width && crop_px >= depth.height)) return;
+  const int side = std::min({crop_px, depth.width, depth.height});
+  const int u0 = (depth.width - side) / 2, v0 = (depth.height - side) / 2;
+  DepthImage out(side, side);
+  for (int v = 0; v < side; ++v)
+    for (int u = 0; u < side; ++u) out.at(v, u) = depth.at(v + v0, u + u0);
+  depth = std::move(out);
+  K.cx -= u0;
+  K.cy -= v0;
+  K.width = side;
+  K.height = side;
+}
+
+}  // namespace
+
+std::filesystem::path default_robot_urdf() {
+  return default_objects_dir().parent_path() / "robots" / "mico_kg2.urdf";
+}
+
+ImageGenerator::ImageGenerator(const ImageOptions& options, const RobotModel& robot)
+    : options_(options), checker_(std::make_unique<GraspCollisionChecker>(robot)) {
+  DepthRendererOptions ro;
+  ro.backend = options.renderer;
+  ro.raycast_threads = 1;  // parallelism comes from the worker threads
+  options_.camera.threads = 1;
+  std::lock_guard lock(renderer_start_mutex);
+  renderer_ = make_depth_renderer(ro);
+  renderer_name_ = renderer_->name();
+}
+
+ImageGenerator::~ImageGenerator() = default;
+
+GeneratedImage ImageGenerator::generate(std::uint64_t dataset_seed, std::size_t index) {
+  const std::uint64_t seed = image_seed(dataset_seed, index);
+  Rng rng(seed);
+  const Scene scene = make_scene(options_.scene, options_.world, rng);
+  const std::uint64_t camera_seed = rng.fork();
+  const auto world = build_scene_world(scene, options_.world);
+
+  CameraIntrinsics K = sr300_intrinsics(options_.image_width_px, options_.image_height_px);
+  RenderMeshCache cache;
+  const RenderedDepth clean =
+      renderer_->render(collect_render_scene(*world, cache, false), K, scene.T_base_camera);
+  DepthImage depth = apply_sr300_model(clean, K, options_.camera, camera_seed, 0);
+  crop_centre(depth, K, options_.crop_px);
+
+  GeneratedImage out;
+  const std::vector<GraspCandidate> candidates = sample_candidates(
+      depth, K, scene.T_base_camera, world->table_top_z_m(), options_.candidates, rng);
+  checker_->clear_obstacles();
+  checker_->add_world(*world, true);
+  for (const GraspCandidate& c : candidates) {
+    dataset::LabelledGrasp g;
+    g.rect.u_px = c.image.u_px;
+    g.rect.v_px = c.image.v_px;
+    g.rect.angle_rad = c.image.angle_rad;
+    g.rect.opening_px = c.image.width_px;
+    g.rect.jaw_px = c.jaw_px;
+    GraspCollision hit = checker_->check_pose(c.T_base_tool, c.opening_m);
+    if (!hit.collides)
+      hit = checker_->check_approach(c.T_base_tool, c.opening_m, options_.trial.pregrasp_height_m);
+    if (hit.collides) {
+      g.outcome = "collision:" + hit.part;
+      ++out.stats.collisions;
+    } else {
+      const auto trial_world =
+          build_scene_world(scene, options_.world, c.T_base_tool.translation().head<2>(),
+                            options_.trial_neighbourhood_m);
+      const TrialResult r = run_grasp_trial(*trial_world, checker_->gripper_boxes(c.opening_m),
+                                            c.T_base_tool, c.opening_m, options_.trial);
+      g.success = r.success;
+      g.outcome = r.outcome;
+      ++out.stats.trials;
+    }
+    out.stats.positives += g.success ? 1 : 0;
+    ++out.stats.grasps;
+    out.image.grasps.push_back(std::move(g));
+  }
+
+  out.image.depth_m = std::move(depth);
+  out.image.intrinsics = K;
+  out.image.T_base_camera = scene.T_base_camera;
+  nlohmann::json meta;
+  meta["image_seed"] = seed;
+  meta["scene"] = scene_kind_name(scene.kind);
+  nlohmann::json names = nlohmann::json::array();
+  for (const ObjectSpec& o : scene.objects) names.push_back(o.set + "/" + o.name);
+  meta["objects"] = names;
+  meta["positives"] = out.stats.positives;
+  meta["collision_negatives"] = out.stats.collisions;
+  out.image.meta_json = meta.dump();
+  return out;
+}
+
+}  // namespace ggtwin::sim::datagen

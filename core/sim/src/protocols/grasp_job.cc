@@ -1,0 +1,438 @@
+#include "grasp_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "ggtwin/control_loop.h"
+#include "ggtwin/error.h"
+#include "ggtwin/npy.h"
+#include "ggtwin/rig.h"
+#include "ggtwin/seed_derivation.h"
+#include "ggtwin/sim/grasp_collision.h"
+#include "ggtwin/sim/robot_registry.h"
+
+namespace ggtwin::sim {
+namespace {
+
+using Json = nlohmann::json;
+using SteadyTime = std::chrono::steady_clock;
+
+double seconds_since(SteadyTime::time_point t0) {
+  return std::chrono::duration<double>(SteadyTime::now() - t0).count();
+}
+
+Json pose_json(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d p = T.translation();
+  const Eigen::Quaterniond q(T.linear());
+  return {{"xyz_m", {p.x(), p.y(), p.z()}}, {"quat_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+Json placement_json(const PhysicsWorld& world) {
+  Json out = Json::array();
+  for (const SimObject& o : world.objects())
+    out.push_back(
+        {{"object", o.name},
+         {"id", o.id},
+         {"pose", pose_json(o.T_base_object)},
+         {"in_workspace", world.workspace().contains(o.T_base_object.translation().head<2>())}});
+  return out;
+}
+
+Json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+Json objects_xyz(const PhysicsWorld& world) {
+  Json out = Json::object();
+  for (const SimObject& o : world.objects()) out[o.name] = vec_json(o.T_base_object.translation());
+  return out;
+}
+
+// The tool pose that closes on `target`: vertical, closing axis at the grasp angle,
+// `depth_m` below the surface point (as the controllers aim).
+Eigen::Isometry3d grasp_tool_pose(const WorldGrasp& target, double depth_m) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  // Tool z points down (approach), x along the closing direction.
+  const Eigen::Vector3d x(std::cos(target.angle_rad), std::sin(target.angle_rad), 0.0);
+  const Eigen::Vector3d z(0.0, 0.0, -1.0);
+  T.linear().col(0) = x;
+  T.linear().col(1) = z.cross(x);
+  T.linear().col(2) = z;
+  T.translation() = target.position_m - Eigen::Vector3d(0, 0, depth_m);
+  return T;
+}
+
+bool projects_into(const DepthFrame& frame, const Eigen::Vector3d& p_base) {
+  const Eigen::Vector3d p = frame.T_base_camera.inverse() * p_base;
+  if (p.z() <= 0.0) return false;
+  const CameraIntrinsics& k = frame.intrinsics;
+  const double u = k.fx * p.x() / p.z() + k.cx;
+  const double v = k.fy * p.y() / p.z() + k.cy;
+  return u >= 0 && v >= 0 && u < k.width && v < k.height;
+}
+
+int nearest_object(const PhysicsWorld& world, const Eigen::Vector3d& p) {
+  int best = -1;
+  double best_d = 1e9;
+  for (const SimObject& o : world.objects()) {
+    const double d = (o.T_base_object.translation().head<2>() - p.head<2>()).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = o.id;
+    }
+  }
+  return best;
+}
+
+std::string object_name(const PhysicsWorld& world, int id) {
+  for (const SimObject& o : world.objects())
+    if (o.id == id) return o.name;
+  return {};
+}
+
+// Drives the tool back to its start pose with the fingers open, between clutter
+// attempts, stepping the world directly (no controller, no frames).
+void return_to_start(Rig& rig, PhysicsWorld& world, const Eigen::Isometry3d& T_start,
+                     double period_s) {
+  Arm& arm = rig.arm();
+  Gripper& gripper = rig.gripper();
+  const double start_yaw = std::atan2(T_start.linear()(1, 0), T_start.linear()(0, 0));
+  const double t_end = world.clock().now_s() + 8.0;
+  while (world.clock().now_s() < t_end) {
+    const Eigen::Isometry3d T = arm.T_base_tool();
+    const Eigen::Vector3d e = T_start.translation() - T.translation();
+    const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+    double e_yaw = std::remainder(start_yaw - yaw, 2.0 * std::numbers::pi);
+    if (e.norm() < 0.003 && std::abs(e_yaw) < 0.02) break;
+    Twist v;
+    v.linear_mps = 2.5 * e;
+    if (v.linear_mps.norm() > 0.2) v.linear_mps *= 0.2 / v.linear_mps.norm();
+    v.angular_radps.z() = std::clamp(2.5 * e_yaw, -1.5, 1.5);
+    arm.command_twist(v);
+    gripper.command_width(gripper.state().max_width_m, 20.0);
+    const double t_next = world.clock().now_s() + period_s;
+    while (world.clock().now_s() + 0.5 * world.step_s() < t_next) world.step();
+  }
+  arm.stop();
+  world.settle(1.0);
+}
+
+struct AttemptState {
+  Json record;
+  bool success = false;
+  int lifted_id = -1;
+};
+
+AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, PhysicsWorld& world,
+                         const RobotMultiBody& robot, int attempt_in_job) {
+  const GraspProtocolConfig& cfg = ctx.config;
+  const auto wall0 = SteadyTime::now();
+  const std::uint64_t seed =
+      derive_seed(job.attempt_seed, static_cast<std::uint64_t>(attempt_in_job));
+  const FingerBodies fingers = finger_bodies(robot);
+  Json rec;
+  rec["attempt_in_run"] = attempt_in_job;
+  rec["placement"] = placement_json(world);
+
+  rig.controller().begin_attempt(seed);
+  ControlLoop loop(rig, cfg.control_rate_hz);
+  if (job.sigma > 0.0) {
+    const Eigen::Matrix3d M = sample_kinematic_error(
+        job.sigma, derive_seed(job.error_seed, static_cast<std::uint64_t>(attempt_in_job)));
+    loop.set_linear_velocity_error(M);
+    rec["kinematic_error"] = {
+        {"I_plus_C", {vec_json(M.row(0)), vec_json(M.row(1)), vec_json(M.row(2))}}};
+  }
+  std::optional<PlannedMovement> movement;
+  if (cfg.moves) {
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (const SimObject& o : world.objects())
+      if (world.workspace().contains(o.T_base_object.translation().head<2>())) {
+        centroid += o.T_base_object.translation().head<2>();
+        ++n;
+      }
+    if (n > 0) {
+      movement = plan_movement(cfg.movement, world.workspace(), centroid / n,
+                               derive_seed(seed, 0, 0x6d6f7665));
+    }
+  }
+
+  const double t0 = world.clock().now_s();
+  int frames = 0, detections = 0, unusable = 0;
+  double detect_ms = 0.0;
+  AttemptStage stage = AttemptStage::approach;
+  std::string phase;
+  Json phases = Json::array();
+  bool lift_started = false, closed = false, contact_during_close = false, finished = false;
+  bool moved = false, fcl_checked = false;
+  std::string gave_up;
+  std::optional<DepthFrame> decision_frame;
+  std::optional<ImageGrasp> decision_px;
+  std::optional<WorldGrasp> target;
+  Json hints = Json::array();
+  double min_tool_z = rig.arm().T_base_tool().translation().z();
+  std::optional<DepthFrame> last_frame;
+  while (true) {
+    const double t = world.clock().now_s() - t0;
+    if (t > cfg.max_attempt_s) {
+      hints.push_back("attempt timed out");
+      break;
+    }
+    if (movement && !moved && stage == AttemptStage::approach && t >= movement->at_s) {
+      Json moved_objects = Json::array();
+      for (const SimObject& o : world.objects()) {
+        const Eigen::Isometry3d T1 = moved_pose(*movement, o.T_base_object);
+        world.perturb_object(o.id, T1.translation() - o.T_base_object.translation(),
+                             Eigen::AngleAxisd(movement->rotation_rad, Eigen::Vector3d::UnitZ()));
+        moved_objects.push_back(o.name);
+        if (last_frame && !projects_into(*last_frame, T1.translation()))
+          hints.push_back("object moved out of view: " + o.name);
+      }
+      moved = true;
+      rec["movement"] = {
+          {"at_s", t},
+          {"translation_m", movement->translation_xy_m.norm()},
+          {"translation_xy_m", {movement->translation_xy_m.x(), movement->translation_xy_m.y()}},
+          {"rotation_deg", movement->rotation_rad * 180.0 / std::numbers::pi},
+          {"objects", moved_objects}};
+    }
+    CycleReport r = loop.cycle();
+    min_tool_z = std::min(min_tool_z, rig.arm().T_base_tool().translation().z());
+    if (r.new_frame) {
+      ++frames;
+      last_frame = r.frame;
+    }
+    if (!r.detection_error.empty()) ++unusable;
+    if (r.detection) {
+      ++detections;
+      for (const auto& [name, ms] : r.detection->stage_ms)
+        if (name == "total") detect_ms += ms;
+      if (r.command.target_px) {
+        decision_frame = r.frame;
+        decision_px = r.command.target_px;
+      }
+    }
+    if (r.command.target) target = r.command.target;
+    // The target is final once the controller stops looking: check its approach then,
+    // before the gripper has touched anything.
+    if (!fcl_checked && target && !r.command.wants_frames && r.command.gave_up_reason.empty()) {
+      fcl_checked = true;
+      try {
+        GraspCollisionChecker checker(robot.model());
+        checker.add_world(world, true);
+        const double opening = std::min(target->width_m + 0.015, rig.gripper().state().max_width_m);
+        const GraspCollision c = checker.check_approach(grasp_tool_pose(*target, 0.02), opening,
+                                                        cfg.pregrasp_check_height_m);
+        rec["fcl_approach"] = {{"collides", c.collides},
+                               {"part", c.part},
+                               {"obstacle", c.object_name},
+                               {"travelled_m", c.travelled_m}};
+        if (c.collides)
+          hints.push_back("FCL collision on approach: " + c.part + " with " + c.object_name);
+      } catch (const InputError& e) {
+        // A shape FCL cannot take costs the hint, not the attempt.
+        rec["fcl_approach"] = {{"error", e.what()}};
+      }
+    }
+    if (r.command.phase != phase) {
+      phase = r.command.phase;
+      const Eigen::Vector3d p_tool = rig.arm().T_base_tool().translation();
+      const GripperState gs = rig.gripper().state();
+      phases.push_back({{"t_s", t},
+                        {"phase", phase},
+                        {"tool_xyz_m", vec_json(p_tool)},
+                        {"gripper_width_m", gs.width_m},
+                        {"in_contact", gs.in_contact},
+                        {"objects_xyz_m", objects_xyz(world)}});
+    }
+    if (r.command.stage != stage) {
+      if (r.command.stage == AttemptStage::close) closed = true;
+      if (r.command.stage == AttemptStage::lift && !lift_started) {
+        world.begin_lift_test(fingers);
+        lift_started = true;
+      }
+      stage = r.command.stage;
+    }
+    if (stage == AttemptStage::close && r.command.gave_up_reason.empty())
+      contact_during_close = contact_during_close || rig.gripper().state().in_contact;
+    if (r.command.finished) {
+      finished = true;
+      gave_up = r.command.gave_up_reason;
+      break;
+    }
+  }
+  // Hold at the top before judging, as a person would watch the lifted object.
+  if (finished && gave_up.empty() && lift_started) {
+    const double t_hold = world.clock().now_s() + cfg.lift_hold_s;
+    while (world.clock().now_s() < t_hold) loop.cycle();
+  }
+  AttemptState out;
+  LiftOutcome lift;
+  if (lift_started) lift = world.end_lift_test(fingers);
+  out.success = finished && gave_up.empty() && lift_started && lift.success;
+  if (out.success) out.lifted_id = lift.object_id;
+  std::string outcome;
+  if (!gave_up.empty()) {
+    outcome = gave_up;
+  } else if (!finished) {
+    outcome = "attempt timed out";
+  } else {
+    outcome = lift.reason;
+  }
+  if (closed && !contact_during_close) hints.push_back("no contact when closing");
+  if (lift_started && !lift.success && lift.touches_left != lift.touches_right)
+    hints.push_back("one finger only");
+  if (lift_started && !lift.success && lift.slip_m > 0.01) hints.push_back("slip during lift");
+  rec["success"] = out.success;
+  rec["outcome"] = outcome;
+  rec["hints"] = hints;
+  if (target) {
+    Json g = {{"position_m", vec_json(target->position_m)},
+              {"angle_rad", target->angle_rad},
+              {"width_m", target->width_m},
+              {"quality", target->quality}};
+    if (decision_px)
+      g["pixel"] = {{"u_px", decision_px->u_px},
+                    {"v_px", decision_px->v_px},
+                    {"angle_rad", decision_px->angle_rad},
+                    {"width_px", decision_px->width_px}};
+    if (decision_frame) {
+      g["frame_T_base_camera"] = pose_json(decision_frame->T_base_camera);
+      g["frame_time_s"] = decision_frame->stamp_s - t0;
+      if (decision_px) {
+        const DepthImage& d = decision_frame->image;
+        const int u = static_cast<int>(decision_px->u_px), v = static_cast<int>(decision_px->v_px);
+        if (u >= 0 && v >= 0 && u < d.width && v < d.height) {
+          const float z = d.at(v, u);
+          g["frame_depth_at_pixel_m"] = std::isfinite(z) ? Json(z) : Json(nullptr);
+        }
+      }
+    }
+    const int nearest = nearest_object(world, target->position_m);
+    g["nearest_object"] = object_name(world, nearest);
+    rec["grasp"] = g;
+  } else {
+    rec["grasp"] = nullptr;
+  }
+  rec["lift"] = {{"object", lift.object_name},
+                 {"reason", lift.reason},
+                 {"touches_left", lift.touches_left},
+                 {"touches_right", lift.touches_right},
+                 {"touches_table", lift.touches_table},
+                 {"height_m", lift.height_m},
+                 {"lift_m", lift.lift_m},
+                 {"slip_m", lift.slip_m},
+                 {"force_left_n", lift.force_left_n},
+                 {"force_right_n", lift.force_right_n}};
+  rec["trace"] = {{"frames", frames},
+                  {"detections", detections},
+                  {"unusable_frames", unusable},
+                  {"cycles", static_cast<std::int64_t>(
+                                 std::llround((world.clock().now_s() - t0) * cfg.control_rate_hz))},
+                  {"sim_time_s", world.clock().now_s() - t0},
+                  {"phases", phases},
+                  {"min_tool_z_m", min_tool_z},
+                  {"final_tool_pose", pose_json(rig.arm().T_base_tool())},
+                  {"final_gripper_width_m", rig.gripper().state().width_m}};
+  if (!out.success && decision_frame && !ctx.frames_dir.empty() && ctx.config.save_failure_frames) {
+    const std::string name =
+        "job" + std::to_string(job.index) + "_" + std::to_string(attempt_in_job) + ".npy";
+    const DepthImage& d = decision_frame->image;
+    write_npy(ctx.frames_dir / name, {d.height, d.width}, d.depth_m.data());
+    rec["frame_file"] = "frames/" + name;
+  }
+  rec["timing"] = {{"attempt_wall_s", seconds_since(wall0)}, {"detect_ms_total", detect_ms}};
+  out.record = std::move(rec);
+  return out;
+}
+
+}  // namespace
+
+Scenario job_scenario(const Scenario& base, const ControllerVariant& controller) {
+  Scenario s = base;
+  for (auto& [kind, b] : s.roles)
+    b.params = Params(clone_tree(b.params.node()), b.params.base_dir());
+  RoleBinding& c = s.roles[PluginKind::controller];
+  c.kind = PluginKind::controller;
+  if (controller.plugin != c.plugin || controller.params) {
+    c.plugin = controller.plugin;
+    c.params = controller.params ? Params(clone_tree(controller.params), base.file.parent_path())
+                                 : Params::empty("controllers." + controller.plugin);
+  }
+  return s;
+}
+
+std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
+  const GraspProtocolConfig& cfg = ctx.config;
+  const auto wall0 = SteadyTime::now();
+  const Scenario scenario = job_scenario(ctx.scenario, cfg.controllers[job.controller]);
+  Rig rig(scenario, ctx.registry, job.attempt_seed);
+  auto* world = dynamic_cast<PhysicsWorld*>(rig.world());
+  if (world == nullptr)
+    throw ConfigError(ctx.scenario.file.string() + ": protocol '" + protocol_name(cfg.kind) +
+                      "' needs a simulated world (world: sim_world)");
+  const auto robot = RobotRegistry::find(*world, cfg.robot);
+  if (!robot)
+    throw ConfigError(ctx.scenario.file.string() + ": no robot '" + cfg.robot +
+                      "' in the world (the arm must be sim_arm; protocol.robot names it)");
+  world->remove_all_objects();
+  std::vector<ObjectSpec> specs;
+  for (std::size_t i : job.objects) specs.push_back(cfg.objects[i]);
+  world->drop_objects(specs, job.placement_seed);
+  const double setup_s = seconds_since(wall0);
+  const Eigen::Isometry3d T_start = rig.arm().T_base_tool();
+
+  std::vector<Json> records;
+  int failures_in_row = 0;
+  std::string stop_reason;
+  for (int k = 0;; ++k) {
+    AttemptState a = run_attempt(ctx, job, rig, *world, *robot, k);
+    records.push_back(std::move(a.record));
+    if (!cfg.clutter()) break;
+    if (a.success && a.lifted_id >= 0) {
+      world->remove_object(a.lifted_id);
+      failures_in_row = 0;
+    } else {
+      ++failures_in_row;
+    }
+    int in_workspace = 0;
+    for (const SimObject& o : world->objects())
+      if (world->workspace().contains(o.T_base_object.translation().head<2>(), 0.02) &&
+          o.T_base_object.translation().z() > world->table_top_z_m() - 0.05)
+        ++in_workspace;
+    if (world->objects().empty()) {
+      stop_reason = "all objects grasped";
+    } else if (in_workspace == 0) {
+      stop_reason = "the rest lie outside the workspace";
+    } else if (failures_in_row >= cfg.max_failures_in_row) {
+      stop_reason = std::to_string(failures_in_row) + " failures in a row";
+    } else if (k + 1 >= cfg.max_clutter_attempts) {
+      stop_reason = "attempt limit of the run";
+    }
+    if (!stop_reason.empty()) break;
+    return_to_start(rig, *world, T_start, 1.0 / cfg.control_rate_hz);
+  }
+  const double total_s = seconds_since(wall0);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    Json& r = records[i];
+    Json head = {{"job", job.index},
+                 {"job_lines", records.size()},
+                 {"protocol", protocol_name(cfg.kind)},
+                 {"scenario", ctx.scenario.name},
+                 {"object", job.object_label},
+                 {"controller", cfg.controllers[job.controller].plugin},
+                 {"sigma", job.sigma},
+                 {"attempt", cfg.clutter() ? static_cast<std::int64_t>(i) : job.trial},
+                 {"seed", job.attempt_seed}};
+    if (cfg.clutter()) {
+      head["run"] = job.trial;
+      if (i + 1 == records.size()) head["run_end"] = stop_reason;
+    }
+    r.merge_patch(head);
+    r["timing"]["job_setup_wall_s"] = setup_s;
+    r["timing"]["job_wall_s"] = total_s;
+  }
+  return records;
+}
+
+}  // namespace ggtwin::sim

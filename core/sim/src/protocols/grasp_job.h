@@ -1,0 +1,29 @@
+// Runs one job of a grasp experiment (one attempt, or one clutter run of several) on
+// a rig of its own and returns its trial records, one JSON object per attempt.
+// Everything outside each record's "timing" depends only on the job (its seeds).
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "ggtwin/plugin_registry.h"
+#include "ggtwin/scenario.h"
+#include "grasp_protocol_config.h"
+
+namespace ggtwin::sim {
+
+struct JobContext {
+  const GraspProtocolConfig& config;
+  const Scenario& scenario;
+  const PluginRegistry& registry;
+  std::filesystem::path frames_dir;  // failed attempts' depth frames; empty: not saved
+};
+
+std::vector<nlohmann::json> run_grasp_job(const JobContext& context, const GraspJob& job);
+
+// The scenario a job builds its rig from: every role's parameters deep-copied (rigs
+// on other threads read their own), the controller replaced by the job's variant.
+Scenario job_scenario(const Scenario& base, const ControllerVariant& controller);
+
+}  // namespace ggtwin::sim

@@ -1,0 +1,24 @@
+#include "ggtwin/grasp_servo.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ggtwin {
+
+double grasp_yaw_error(const Eigen::Isometry3d& T_base_tool, double grasp_angle_rad) {
+  const Eigen::Vector3d x = T_base_tool.linear().col(0);
+  return wrap_grasp_angle(grasp_angle_rad - std::atan2(x.y(), x.x()));
+}
+
+Eigen::Vector3d grasp_goal_position(const Eigen::Vector3d& surface_m, double depth_m,
+                                    double min_tool_z_m) {
+  Eigen::Vector3d goal = surface_m;
+  goal.z() = std::max(surface_m.z() - depth_m, min_tool_z_m);
+  return goal;
+}
+
+Eigen::Vector3d clip_per_axis(const Eigen::Vector3d& v, const Eigen::Vector3d& limit) {
+  return v.cwiseMax(-limit).cwiseMin(limit);
+}
+
+}  // namespace ggtwin

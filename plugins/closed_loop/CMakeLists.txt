@@ -1,0 +1,1 @@
+ggtwin_add_plugin(closed_loop SOURCES closed_loop_controller.cc target_tracker.cc)

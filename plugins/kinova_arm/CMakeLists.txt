@@ -1,0 +1,1 @@
+ggtwin_add_plugin(kinova_arm SOURCES kinova_arm.cc LIBRARIES ggtwin_kinova_usb)

@@ -1,0 +1,1 @@
+ggtwin_add_plugin(kinova_gripper SOURCES kinova_gripper.cc LIBRARIES ggtwin_kinova_usb)

@@ -1,0 +1,168 @@
+// Arm "ros_arm": a Kinova arm through the kinova-ros driver. Publishes
+// kinova_msgs/PoseVelocity on /<robot>_driver/in/cartesian_velocity at 100 Hz from its
+// own thread (the latest command while fresh, zero after: a watchdog) and reads
+// geometry_msgs/PoseStamped from /<robot>_driver/out/tool_pose. A driver that stops
+// publishing is detected on the next cycle: zero is sent and the run ends with the
+// reason. Motion is refused until the scenario arms the plugin (`armed: true`).
+#include <geometry_msgs/PoseStamped.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+#include "ggtwin/arm.h"
+#include "ggtwin/error.h"
+#include "ggtwin/transforms.h"
+#include "kinova_msgs.h"
+#include "periodic_thread.h"
+#include "ros_node.h"
+
+namespace {
+
+using ggtwin::ros_bridge::PluginNode;
+using Clock = std::chrono::steady_clock;
+
+Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
+  const double n = v.norm();
+  return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
+}
+
+class RosArm final : public ggtwin::Arm {
+ public:
+  void configure(const ggtwin::PluginContext& ctx) override {
+    const auto& p = ctx.params;
+    const std::string robot = p.get_string("robot", "m1n6s200");
+    velocity_topic_ = p.get_string(
+        "velocity_topic", ggtwin::ros_bridge::driver_topic(robot, "in/cartesian_velocity"));
+    pose_topic_ =
+        p.get_string("pose_topic", ggtwin::ros_bridge::driver_topic(robot, "out/tool_pose"));
+    rate_hz_ = p.get_double("command_rate_hz", 100.0);
+    const double command_timeout_s = p.get_double("command_timeout_s", 0.05);
+    pose_timeout_s_ = p.get_double("pose_timeout_s", 0.5);
+    const double startup_timeout_s = p.get_double("startup_timeout_s", 10.0);
+    armed_ = p.get_bool("armed", false);
+    max_linear_mps_ = p.get_double("max_linear_mps", 0.2);
+    max_angular_radps_ = p.get_double("max_angular_radps", 1.0);
+    for (const char* k : {"command_rate_hz", "command_timeout_s", "pose_timeout_s",
+                          "startup_timeout_s", "max_linear_mps", "max_angular_radps"}) {
+      if (!(p.get_double(k, 1.0) > 0.0)) p.fail(k, "must be positive");
+    }
+    twist_.set_timeout(command_timeout_s);
+    T_ee_tool_ = ggtwin::pose_from_xyz_rpy(
+        p.get_vector_opt("tool_xyz_m", 3).value_or(Eigen::Vector3d::Zero()),
+        p.get_vector_opt("tool_rpy_rad", 3).value_or(Eigen::Vector3d::Zero()));
+    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(
+        p.get_vector_opt("camera_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0373992004, -0.08)),
+        p.get_vector_opt("camera_rpy_rad", 3)
+            .value_or(Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0)));
+    if (!armed_ && ctx.logger) {
+      ctx.logger->warn(
+          "ros_arm is not armed: every command is sent as zero velocity (set "
+          "'armed: true' under arm: to allow motion)");
+    }
+    node_ = std::make_unique<PluginNode>("ros_arm");
+    pub_ = node_->handle().advertise<kinova_msgs::PoseVelocity>(velocity_topic_, 1);
+    sub_ = node_->handle().subscribe(pose_topic_, 1, &RosArm::on_pose, this);
+    node_->start_spinning();
+    std::unique_lock lock(mutex_);
+    if (!cv_.wait_for(lock, std::chrono::duration<double>(startup_timeout_s),
+                      [this] { return pose_.has_value(); })) {
+      throw ggtwin::InputError("ros_arm: no geometry_msgs/PoseStamped on " + pose_topic_ +
+                               " within " + std::to_string(startup_timeout_s) +
+                               " s (is the kinova driver running?)");
+    }
+  }
+  void activate() override {
+    thread_.start(rate_hz_, [this] { publish(twist_.get()); });
+  }
+  void deactivate() override {
+    twist_.reset();
+    thread_.stop();
+    publish(ggtwin::Twist::zero());
+  }
+  void cleanup() override {
+    thread_.stop();
+    sub_.shutdown();
+    pub_.shutdown();
+    node_.reset();
+  }
+  ~RosArm() override { cleanup(); }
+
+  [[nodiscard]] Eigen::Isometry3d T_base_tool() const override {
+    std::lock_guard lock(mutex_);
+    const double age_s = std::chrono::duration<double>(Clock::now() - pose_stamp_).count();
+    if (age_s > pose_timeout_s_) {
+      // The driver is gone: nothing may move on a stale pose.
+      twist_.reset();
+      publish(ggtwin::Twist::zero());
+      throw std::runtime_error("ros_arm: no tool pose on " + pose_topic_ + " for " +
+                               std::to_string(age_s) +
+                               " s (kinova driver gone?); arm commanded to zero");
+    }
+    return *pose_ * T_ee_tool_;
+  }
+  [[nodiscard]] Eigen::Isometry3d T_base_camera() const override {
+    return T_base_tool() * T_tool_camera_;
+  }
+  void command_twist(const ggtwin::Twist& v) override {
+    if (!armed_ || !v.linear_mps.allFinite() || !v.angular_radps.allFinite()) {
+      twist_.reset();
+      return;
+    }
+    ggtwin::Twist out;
+    out.linear_mps = clip_norm(v.linear_mps, max_linear_mps_);
+    out.angular_radps = clip_norm(v.angular_radps, max_angular_radps_);
+    twist_.set(out);
+  }
+  void stop() override {
+    twist_.reset();
+    publish(ggtwin::Twist::zero());
+  }
+
+ private:
+  void publish(const ggtwin::Twist& v) const {
+    kinova_msgs::PoseVelocity m;
+    m.twist_linear_x = static_cast<float>(v.linear_mps.x());
+    m.twist_linear_y = static_cast<float>(v.linear_mps.y());
+    m.twist_linear_z = static_cast<float>(v.linear_mps.z());
+    m.twist_angular_x = static_cast<float>(v.angular_radps.x());
+    m.twist_angular_y = static_cast<float>(v.angular_radps.y());
+    m.twist_angular_z = static_cast<float>(v.angular_radps.z());
+    if (pub_) pub_.publish(m);
+  }
+  void on_pose(const geometry_msgs::PoseStampedConstPtr& msg) {
+    const auto& q = msg->pose.orientation;
+    const auto& t = msg->pose.position;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(t.x, t.y, t.z);
+    T.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+    std::lock_guard lock(mutex_);
+    pose_ = T;
+    pose_stamp_ = Clock::now();
+    cv_.notify_all();
+  }
+
+  std::string velocity_topic_, pose_topic_;
+  double rate_hz_ = 100.0;
+  double pose_timeout_s_ = 0.5;
+  bool armed_ = false;
+  double max_linear_mps_ = 0.2, max_angular_radps_ = 1.0;
+  Eigen::Isometry3d T_ee_tool_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_tool_camera_ = Eigen::Isometry3d::Identity();
+  std::unique_ptr<PluginNode> node_;
+  ros::Publisher pub_;
+  ros::Subscriber sub_;
+  mutable ggtwin::hw::FreshCommand<ggtwin::Twist> twist_{ggtwin::Twist::zero(), 0.05};
+  ggtwin::hw::PeriodicThread thread_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::optional<Eigen::Isometry3d> pose_;
+  Clock::time_point pose_stamp_{};
+};
+
+}  // namespace
+
+GGTWIN_REGISTER_PLUGIN(RosArm, "ros_arm", "arm",
+                       "Kinova arm via kinova-ros: PoseVelocity at 100 Hz with watchdog, tool_pose")

@@ -1,0 +1,61 @@
+// The free-floating KG-2 trial on a 40 mm box: centred between the fingers it is held
+// after the lift and shake; 60 mm beside it the fingers close on nothing.
+#include "ggtwin/sim/datagen/grasp_trial.h"
+
+#include <gtest/gtest.h>
+
+#include "ggtwin/sim/datagen/datagen_scene.h"
+#include "ggtwin/sim/datagen/grasp_candidates.h"
+#include "ggtwin/sim/datagen/image_generator.h"
+
+namespace ggtwin::sim::datagen {
+namespace {
+
+const RobotModel& mico() {
+  static const RobotModel m = RobotModel::from_urdf_file(default_robot_urdf());
+  return m;
+}
+
+Scene box_scene() {
+  ObjectSpec box;
+  box.name = "box40";
+  box.mass_kg = 0.1;
+  box.friction = 0.9;
+  ShapePart p;
+  p.kind = ShapePart::Kind::box;
+  p.size_m = Eigen::Vector3d::Constant(0.04);
+  box.parts.push_back(p);
+  Scene s;
+  s.objects.push_back(box);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.45, 0.0, 0.02);
+  s.T_base_objects.push_back(T);
+  return s;
+}
+
+TrialResult try_box(double offset_x_m, double phi_rad) {
+  const auto world = build_scene_world(box_scene(), {});
+  world->settle(0.5);
+  const GraspCollisionChecker checker(mico());
+  const double opening_m = 0.06;
+  return run_grasp_trial(*world, checker.gripper_boxes(opening_m),
+                         vertical_tool_pose({0.45 + offset_x_m, 0.0, 0.02}, phi_rad), opening_m);
+}
+
+TEST(GraspTrial, BoxCentredBetweenTheFingersIsHeld) {
+  for (double phi : {0.0, 0.7, -1.2}) {
+    const TrialResult r = try_box(0.0, phi);
+    EXPECT_TRUE(r.success) << "phi " << phi << ": " << r.outcome;
+    EXPECT_EQ(r.outcome, "held");
+    EXPECT_EQ(r.object_name, "box40");
+  }
+}
+
+TEST(GraspTrial, FingersBesideTheBoxCloseOnNothing) {
+  const TrialResult r = try_box(0.09, M_PI / 2);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, "no contact");
+}
+
+}  // namespace
+}  // namespace ggtwin::sim::datagen

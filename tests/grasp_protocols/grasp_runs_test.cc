@@ -1,0 +1,162 @@
+// The grasp-experiment runner end to end through the CLI, in the real twin (Bullet,
+// EGL-rendered SR300, sim Mico + KG-2): determinism whatever the thread count,
+// resuming a killed run, refusing a foreign --out, the dynamic protocol's movement
+// and the closed loop following it, and the report page.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include "protocol_test_support.h"
+
+namespace ggtwin::test {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string run_args(const std::filesystem::path& scenario, const std::filesystem::path& out,
+                     int threads) {
+  return "run " + scenario.string() + " --out " + out.string() + " --threads " +
+         std::to_string(threads);
+}
+
+TEST(GraspRuns, TwoObjectsTwoAttemptsGiveTheSameTrialsTwiceAndOnOneOrTwoThreads) {
+  const auto scenario = write_scenario("det", blocks_scenario("static", "[closed_loop]"));
+  const auto base = scenario.parent_path();
+  const auto a = run_ggtwin(run_args(scenario, base / "a", 1));
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = run_ggtwin(run_args(scenario, base / "b", 2));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const auto c = run_ggtwin(run_args(scenario, base / "c", 2));
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const auto ta = trials_without_timing(base / "a");
+  ASSERT_EQ(ta.size(), 4u);  // 2 objects x 2 attempts
+  EXPECT_EQ(ta, trials_without_timing(base / "b"));
+  EXPECT_EQ(ta, trials_without_timing(base / "c"));
+  for (const Json& t : read_trials(base / "a")) {
+    for (const char* key : {"protocol", "object", "controller", "sigma", "attempt", "success",
+                            "placement", "grasp", "trace", "outcome", "hints", "timing"})
+      EXPECT_TRUE(t.contains(key)) << key;
+    EXPECT_EQ(t["controller"], "closed_loop");
+    EXPECT_EQ(t["sigma"], 0.0);
+  }
+  std::ifstream sf(base / "a" / "summary.json");
+  const Json s = Json::parse(sf);
+  for (const char* key : {"trials", "successes", "success_rate", "sim_time_s", "wall_time_s",
+                          "per_object", "per_sigma"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s["trials"], 4);
+  EXPECT_NE(a.output.find("95 %"), std::string::npos) << a.output;
+}
+
+TEST(GraspRuns, AKilledRunResumesWithNoAttemptLostOrRepeated) {
+  const auto scenario = write_scenario("resume", blocks_scenario("static", "[open_loop]", 3));
+  const auto base = scenario.parent_path();
+  ASSERT_EQ(run_ggtwin(run_args(scenario, base / "clean", 1)).exit_code, 0);
+  const auto clean = trials_without_timing(base / "clean");
+  ASSERT_EQ(clean.size(), 6u);
+
+  const auto out = base / "killed";
+  const pid_t pid = spawn_ggtwin(
+      {"run", scenario.string(), "--out", out.string(), "--threads", "1"}, base / "killed.log");
+  // Kill it once some but not all attempts are on disk.
+  std::size_t seen = 0;
+  for (int i = 0; i < 600 && seen == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    seen = read_trials(out).size();
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::size_t before = read_trials(out).size();
+  ASSERT_GE(before, 1u);
+  // A torn tail, as a kill in the middle of a write would leave.
+  std::ofstream(out / "trials.jsonl", std::ios::app) << R"({"job": 99, "job_li)";
+  const auto again = run_ggtwin(run_args(scenario, out, 2));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  if (before < clean.size()) {
+    EXPECT_NE(again.output.find("resuming"), std::string::npos) << again.output;
+  }
+  EXPECT_EQ(trials_without_timing(out), clean);
+}
+
+TEST(GraspRuns, AnOutFolderOfAnotherRunIsRefused) {
+  const auto scenario = write_scenario("foreign", blocks_scenario("static", "[open_loop]", 1));
+  const auto out = scenario.parent_path() / "out";
+  ASSERT_EQ(run_ggtwin(run_args(scenario, out, 1) + " --objects block").exit_code, 0);
+  const auto r = run_ggtwin(run_args(scenario, out, 1) + " --objects block --seed 8");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("different run"), std::string::npos) << r.output;
+}
+
+TEST(GraspRuns, BadObjectsAndKeysAreOneLineErrors) {
+  const auto scenario = write_scenario("bad", blocks_scenario("static", "[open_loop]"));
+  const auto r =
+      run_ggtwin(run_args(scenario, scenario.parent_path() / "o", 1) + " --objects nope");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no object 'nope'"), std::string::npos) << r.output;
+  const auto bad_key =
+      write_scenario("bad_key", blocks_scenario("static", "[open_loop]", 2, "  trails: 3\n"));
+  const auto k = run_ggtwin(run_args(bad_key, bad_key.parent_path() / "o", 1));
+  EXPECT_EQ(k.exit_code, 2) << k.output;
+  EXPECT_NE(k.output.find("trails"), std::string::npos) << k.output;
+  const auto t = run_ggtwin(run_args(scenario, scenario.parent_path() / "o2", 1) + " --trials 0");
+  EXPECT_EQ(t.exit_code, 2) << t.output;
+}
+
+// Scripted dynamic case: the block is moved (>= 100 mm, >= 25 deg) while the closed
+// loop approaches; the loop must close over the block's new position, not the old one.
+TEST(GraspRuns, TheClosedLoopFollowsAnObjectMovedDuringTheAttempt) {
+  const auto scenario = write_scenario("dynamic", blocks_scenario("dynamic", "[closed_loop]", 1));
+  const auto out = scenario.parent_path() / "out";
+  const auto r = run_ggtwin(run_args(scenario, out, 1) + " --objects block");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto trials = read_trials(out);
+  ASSERT_EQ(trials.size(), 1u);
+  const Json& t = trials[0];
+  ASSERT_TRUE(t.contains("movement")) << t.dump(2);
+  EXPECT_GE(t["movement"]["translation_m"].get<double>(), 0.100);
+  EXPECT_GE(std::abs(t["movement"]["rotation_deg"].get<double>()), 25.0);
+  // Where the block was when the gripper closed, against where it was placed.
+  Json close_phase;
+  for (const Json& p : t["trace"]["phases"])
+    if (p["phase"] == "close") close_phase = p;
+  ASSERT_FALSE(close_phase.is_null()) << t["trace"].dump(2);
+  const auto& placed = t["placement"][0]["pose"]["xyz_m"];
+  const auto& at_close = close_phase["objects_xyz_m"]["block"];
+  const double moved_m = std::hypot(at_close[0].get<double>() - placed[0].get<double>(),
+                                    at_close[1].get<double>() - placed[1].get<double>());
+  EXPECT_GT(moved_m, 0.08);
+  const auto& tool = close_phase["tool_xyz_m"];
+  EXPECT_LT(std::hypot(tool[0].get<double>() - at_close[0].get<double>(),
+                       tool[1].get<double>() - at_close[1].get<double>()),
+            0.03)
+      << "the tool closed away from the moved block";
+  EXPECT_GT(std::hypot(tool[0].get<double>() - placed[0].get<double>(),
+                       tool[1].get<double>() - placed[1].get<double>()),
+            0.08)
+      << "the tool closed where the block used to be";
+}
+
+TEST(GraspRuns, ReportWritesAPageWithTableAndPlot) {
+  const auto scenario = write_scenario(
+      "report", blocks_scenario("kinematic_error", "[open_loop]", 1, "  sigmas: [0, 0.15]\n"));
+  const auto out = scenario.parent_path() / "out";
+  ASSERT_EQ(run_ggtwin(run_args(scenario, out, 2)).exit_code, 0);
+  const auto r = run_ggtwin("report " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "report.html");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string html = ss.str();
+  EXPECT_NE(html.find("<table"), std::string::npos);
+  EXPECT_NE(html.find("success_vs_sigma.svg"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out / "report" / "success_vs_sigma.svg"));
+  const auto missing = run_ggtwin("report " + (out / "nothing").string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+}
+
+}  // namespace
+}  // namespace ggtwin::test

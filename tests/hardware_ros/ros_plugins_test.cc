@@ -1,0 +1,193 @@
+// The ROS bridge plugins in this process against the stand-in nodes.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "ggtwin/arm.h"
+#include "ggtwin/depth_camera.h"
+#include "ggtwin/error.h"
+#include "ggtwin/gripper.h"
+#include "hw_test_util.h"
+#include "kinova_msgs.h"
+#include "ros_graph.h"
+#include "ros_test_env.h"
+#include "test_paths.h"
+
+namespace ggtwin {
+namespace {
+
+using test::Child;
+using test::eventually;
+using test::PluginUnderTest;
+
+// The MD5 the ROS tools give a message: of its fields, "type name" per line.
+std::string ros_md5(std::string definition) {
+  while (!definition.empty() && definition.back() == '\n') definition.pop_back();
+  const auto file = test::scratch_dir("md5") / "def.txt";
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    std::fputs(definition.c_str(), f);
+    std::fclose(f);
+  }
+  std::FILE* p = popen(("md5sum " + file.string()).c_str(), "r");
+  char buf[33] = {};
+  const std::size_t n = std::fread(buf, 1, 32, p);
+  pclose(p);
+  return std::string(buf, n);
+}
+
+TEST(KinovaMsgs, Md5SumsAreTheOnesRosComputesFromTheDefinitions) {
+  using namespace ros::message_traits;
+  EXPECT_EQ(ros_md5(Definition<kinova_msgs::PoseVelocity>::value()),
+            MD5Sum<kinova_msgs::PoseVelocity>::value());
+  EXPECT_EQ(ros_md5(Definition<kinova_msgs::FingerPosition>::value()),
+            MD5Sum<kinova_msgs::FingerPosition>::value());
+  EXPECT_STREQ(DataType<kinova_msgs::PoseVelocity>::value(), "kinova_msgs/PoseVelocity");
+}
+
+std::unique_ptr<Child> start_driver(const std::string& name, const std::filesystem::path& log) {
+  return std::make_unique<Child>(
+      std::vector<std::string>{test::ros_node("stand_in_kinova_driver").string(),
+                               "log=" + log.string(), "__name:=driver_" + name},
+      log.string() + ".out");
+}
+
+std::unique_ptr<Child> start_camera(const std::string& name, const std::filesystem::path& dir) {
+  return std::make_unique<Child>(
+      std::vector<std::string>{test::ros_node("stand_in_camera_node").string(),
+                               "__name:=camera_" + name},
+      dir / "camera.out");
+}
+
+TEST(RosCamera, ReadsTheDepthTopicAndEndsTheRunWhenItStops) {
+  const auto dir = test::scratch_dir("ros_camera");
+  auto driver = start_driver("cam", dir / "twists.txt");
+  auto camera = start_camera("cam", dir);
+  PluginUnderTest cam("ros_camera", PluginKind::camera);
+  cam.configure("startup_timeout_s: 60\nframe_timeout_s: 0.5\n");
+  cam.managed->activate();
+  auto& c = cam.as<DepthCamera>();
+  EXPECT_NEAR(c.intrinsics().fx, 472.95 / 2, 1e-6);
+  EXPECT_EQ(c.intrinsics().width, 320);
+  std::optional<DepthFrame> f;
+  ASSERT_TRUE(eventually([&] { return (f = c.grab()).has_value(); }, 60.0));
+  // Camera 0.45 + 0.08 m above the table, looking down 14 deg off vertical; a box 5 cm
+  // tall under it: every pixel sees table or box at 0.4 .. 0.7 m.
+  int valid = 0;
+  float nearest = 10.0f;
+  for (float d : f->image.depth_m) {
+    if (DepthImage::valid(d)) {
+      ++valid;
+      nearest = std::min(nearest, d);
+      ASSERT_GT(d, 0.35f);
+      ASSERT_LT(d, 0.8f);
+    }
+  }
+  EXPECT_EQ(valid, 320 * 240);
+  EXPECT_LT(nearest, 0.52f);  // the box top
+  camera.reset();             // the camera node dies
+  std::string reason;
+  EXPECT_TRUE(eventually(
+      [&] {
+        try {
+          (void)c.grab();
+        } catch (const std::runtime_error& e) {
+          reason = e.what();
+        }
+        return !reason.empty();
+      },
+      30.0));
+  EXPECT_NE(reason.find("no depth image on /camera/depth/image_rect_raw"), std::string::npos)
+      << reason;
+}
+
+Twist forward(double vx) {
+  Twist v;
+  v.linear_mps = Eigen::Vector3d(vx, 0.0, 0.0);
+  return v;
+}
+
+TEST(RosArm, StreamsAt100HzWithAWatchdogAndStopsWhenTheDriverGoes) {
+  const auto dir = test::scratch_dir("ros_arm");
+  const auto log = dir / "twists.txt";
+  auto driver = start_driver("arm", log);
+  PluginUnderTest arm("ros_arm", PluginKind::arm);
+  arm.configure("armed: true\nstartup_timeout_s: 60\npose_timeout_s: 0.5\n");
+  arm.managed->activate();
+  auto& a = arm.as<Arm>();
+  const double x0 = a.T_base_tool().translation().x();
+  EXPECT_NEAR(a.T_base_tool().translation().z(), 0.45, 1e-6);
+  // Keep commanding until the driver has moved the tool.
+  ASSERT_TRUE(eventually(
+      [&] {
+        a.command_twist(forward(0.1));
+        return a.T_base_tool().translation().x() > x0 + 0.005;
+      },
+      60.0));
+  // Silence: the watchdog turns the stream to zeros (>= 10 after the last motion).
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto t = test::read_twist_log(log);
+        int zeros_after = 0;
+        for (auto it = t.rbegin(); it != t.rend() && it->zero(); ++it) ++zeros_after;
+        return zeros_after >= 10;
+      },
+      30.0));
+  const auto twists = test::read_twist_log(log);
+  int moving = 0;
+  for (const auto& t : twists) moving += t.zero() ? 0 : 1;
+  EXPECT_GT(moving, 0);
+  for (const auto& t : twists) {
+    if (!t.zero()) {
+      EXPECT_NEAR(t.v[0], 0.1, 1e-6);
+    }
+  }
+  // The driver dies: the next pose read stops the arm and ends the run with the reason.
+  driver.reset();
+  std::string reason;
+  EXPECT_TRUE(eventually(
+      [&] {
+        try {
+          (void)a.T_base_tool();
+        } catch (const std::runtime_error& e) {
+          reason = e.what();
+        }
+        return !reason.empty();
+      },
+      30.0));
+  EXPECT_NE(reason.find("no tool pose on /m1n6s200_driver/out/tool_pose"), std::string::npos)
+      << reason;
+  EXPECT_NE(reason.find("commanded to zero"), std::string::npos);
+}
+
+TEST(RosArm, SendsOnlyZeroUntilArmed) {
+  const auto dir = test::scratch_dir("ros_arm_unarmed");
+  const auto log = dir / "twists.txt";
+  auto driver = start_driver("unarmed", log);
+  PluginUnderTest arm("ros_arm", PluginKind::arm);
+  arm.configure("startup_timeout_s: 60\n");
+  arm.managed->activate();
+  auto& a = arm.as<Arm>();
+  ASSERT_TRUE(eventually(
+      [&] {
+        a.command_twist(forward(0.1));
+        return test::read_twist_log(log).size() >= 20;
+      },
+      60.0));
+  for (const auto& t : test::read_twist_log(log)) EXPECT_TRUE(t.zero());
+}
+
+TEST(RosGripper, TracksAWidthThroughTheDriver) {
+  const auto dir = test::scratch_dir("ros_gripper");
+  auto driver = start_driver("gripper", dir / "twists.txt");
+  PluginUnderTest gripper("ros_gripper", PluginKind::gripper);
+  gripper.configure("startup_timeout_s: 60\nmax_width_m: 0.08\n");
+  gripper.managed->activate();
+  auto& g = gripper.as<Gripper>();
+  EXPECT_NEAR(g.state().width_m, 0.08, 1e-6);
+  g.command_width(0.02, 10.0);
+  EXPECT_TRUE(eventually([&] { return std::abs(g.state().width_m - 0.02) < 0.003; }, 60.0));
+}
+
+}  // namespace
+}  // namespace ggtwin

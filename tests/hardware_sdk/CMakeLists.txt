@@ -1,0 +1,40 @@
+# Real-hardware SDK plugins against stand-in vendor libraries that implement the same C
+# functions (librealsense2, the Kinova USB API), loaded by the plugins through dlopen
+# exactly as on the robot.
+set(fake_dir "${CMAKE_BINARY_DIR}/tests/fakes")
+add_library(fake_realsense2 SHARED fake_realsense2.cc)
+target_include_directories(fake_realsense2 PRIVATE "${PROJECT_SOURCE_DIR}/plugins/realsense_camera")
+target_link_libraries(fake_realsense2 PRIVATE ggtwin::core)
+add_library(fake_kinova SHARED fake_kinova.cc)
+target_include_directories(fake_kinova PRIVATE "${PROJECT_SOURCE_DIR}/plugins/kinova_usb_common")
+foreach(fake fake_realsense2 fake_kinova)
+  set_target_properties(${fake} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${fake_dir}")
+  ggtwin_target_warnings(${fake})
+endforeach()
+
+file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
+add_executable(hardware_sdk_tests ${sources})
+target_include_directories(hardware_sdk_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/core"
+                                                      "${PROJECT_SOURCE_DIR}/plugins/kinova_usb_common")
+target_link_libraries(hardware_sdk_tests PRIVATE GTest::gtest_main ggtwin::core ${CMAKE_DL_LIBS}
+                                                 nlohmann_json::nlohmann_json)
+target_compile_definitions(hardware_sdk_tests PRIVATE
+  GGTWIN_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  GGTWIN_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests"
+  GGTWIN_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
+  GGTWIN_PLUGIN_OUTPUT_DIR="${GGTWIN_PLUGIN_OUTPUT_DIR}"
+  GGTWIN_FAKE_RS2="${fake_dir}/libfake_realsense2.so"
+  GGTWIN_FAKE_KINOVA="${fake_dir}/libfake_kinova.so")
+ggtwin_target_warnings(hardware_sdk_tests)
+add_dependencies(hardware_sdk_tests fake_realsense2 fake_kinova ggtwin_plugin_realsense_camera
+                 ggtwin_plugin_kinova_arm ggtwin_plugin_kinova_gripper ggtwin
+                 ggtwin_plugin_kinematic_world ggtwin_plugin_kinematic_arm
+                 ggtwin_plugin_kinematic_gripper ggtwin_plugin_file_camera
+                 ggtwin_plugin_nearest_surface_detector ggtwin_plugin_open_loop)
+foreach(ros_plugin ros_camera ros_arm ros_gripper)
+  if(TARGET ggtwin_plugin_${ros_plugin})
+    add_dependencies(hardware_sdk_tests ggtwin_plugin_${ros_plugin})
+  endif()
+endforeach()
+gtest_discover_tests(hardware_sdk_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "hardware_sdk_tests."
+  PROPERTIES ENVIRONMENT "GGTWIN_PLUGIN_PATH=" TIMEOUT 120)

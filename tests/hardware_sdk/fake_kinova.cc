@@ -1,0 +1,124 @@
+// A stand-in Kinova.API.USBCommandLayerUbuntu.so: the C functions the kinova plugins
+// resolve, with an arm that integrates each CARTESIAN_VELOCITY point for 10 ms (the
+// Mico's control period) and fingers likewise, so motion depends on points sent, not on
+// wall time. Error injection by environment variables read at InitAPI:
+// FAKE_KINOVA_INIT_RC (InitAPI's return code), FAKE_KINOVA_SEND_FAIL_AFTER (points
+// accepted before SendBasicTrajectory returns an error code).
+// Test introspection: fake_kinova_stats().
+#include <algorithm>
+#include <cstdlib>
+#include <mutex>
+#include <string>
+
+#include "kinova_api.h"
+
+using ggtwin::kinova::CartesianPosition;
+using ggtwin::kinova::TrajectoryPoint;
+
+extern "C" {
+struct FakeKinovaStats {
+  int initialized;        // InitAPI without CloseAPI
+  int control_started;    // StartControlAPI without StopControlAPI
+  int cartesian_control;  // SetCartesianControl called
+  long points;            // accepted CARTESIAN_VELOCITY points
+  long zero_points;       // of which all-zero arm velocity
+  long nonzero_points;    // of which moving
+  long points_since_last_nonzero;
+  float last_velocity[6];  // the last point's X, Y, Z, ThetaX, ThetaY, ThetaZ
+  float pose[6];           // integrated pose (m, rad)
+  float fingers;           // finger 1 position, units
+};
+}
+
+namespace {
+
+std::mutex g_mutex;
+FakeKinovaStats g_stats{};
+long g_send_fail_after = -1;
+
+int env_int(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? std::atoi(v) : fallback;
+}
+
+}  // namespace
+
+#define FAKE_API extern "C" __attribute__((visibility("default")))
+
+FAKE_API FakeKinovaStats fake_kinova_stats() {
+  std::lock_guard lock(g_mutex);
+  return g_stats;
+}
+
+FAKE_API int InitAPI() {
+  std::lock_guard lock(g_mutex);
+  const int rc = env_int("FAKE_KINOVA_INIT_RC", ggtwin::kinova::kNoErrorKinova);
+  g_send_fail_after = env_int("FAKE_KINOVA_SEND_FAIL_AFTER", -1);
+  g_stats = FakeKinovaStats{};
+  g_stats.pose[2] = 0.4f;         // the tool starts 40 cm above the base
+  g_stats.pose[3] = 3.14159265f;  // pointing down
+  if (rc == ggtwin::kinova::kNoErrorKinova) g_stats.initialized = 1;
+  return rc;
+}
+FAKE_API int CloseAPI() {
+  std::lock_guard lock(g_mutex);
+  g_stats.initialized = 0;
+  return ggtwin::kinova::kNoErrorKinova;
+}
+FAKE_API int StartControlAPI() {
+  std::lock_guard lock(g_mutex);
+  g_stats.control_started = 1;
+  return ggtwin::kinova::kNoErrorKinova;
+}
+FAKE_API int StopControlAPI() {
+  std::lock_guard lock(g_mutex);
+  g_stats.control_started = 0;
+  return ggtwin::kinova::kNoErrorKinova;
+}
+FAKE_API int SetCartesianControl() {
+  std::lock_guard lock(g_mutex);
+  g_stats.cartesian_control = 1;
+  return ggtwin::kinova::kNoErrorKinova;
+}
+FAKE_API int SendBasicTrajectory(TrajectoryPoint point) {
+  std::lock_guard lock(g_mutex);
+  if (!g_stats.initialized) return 2001;
+  if (g_send_fail_after >= 0 && g_stats.points >= g_send_fail_after) return 1015;
+  if (point.Position.Type != ggtwin::kinova::kCartesianVelocity) return 1016;
+  const auto& c = point.Position.CartesianPosition;
+  const float v[6] = {c.X, c.Y, c.Z, c.ThetaX, c.ThetaY, c.ThetaZ};
+  bool zero = true;
+  for (int i = 0; i < 6; ++i) {
+    g_stats.last_velocity[i] = v[i];
+    g_stats.pose[i] += v[i] * 0.01f;
+    zero = zero && v[i] == 0.0f;
+  }
+  if (point.Position.HandMode == ggtwin::kinova::kVelocityMode) {
+    g_stats.fingers =
+        std::clamp(g_stats.fingers + point.Position.Fingers.Finger1 * 0.01f, 0.0f, 6400.0f);
+  }
+  ++g_stats.points;
+  if (zero) {
+    ++g_stats.zero_points;
+    ++g_stats.points_since_last_nonzero;
+  } else {
+    ++g_stats.nonzero_points;
+    g_stats.points_since_last_nonzero = 0;
+  }
+  return ggtwin::kinova::kNoErrorKinova;
+}
+FAKE_API int GetCartesianPosition(CartesianPosition& response) {
+  std::lock_guard lock(g_mutex);
+  if (!g_stats.initialized) return 2001;
+  response = CartesianPosition{};
+  auto& c = response.Coordinates;
+  c.X = g_stats.pose[0];
+  c.Y = g_stats.pose[1];
+  c.Z = g_stats.pose[2];
+  c.ThetaX = g_stats.pose[3];
+  c.ThetaY = g_stats.pose[4];
+  c.ThetaZ = g_stats.pose[5];
+  response.Fingers.Finger1 = g_stats.fingers;
+  response.Fingers.Finger2 = g_stats.fingers;
+  return ggtwin::kinova::kNoErrorKinova;
+}

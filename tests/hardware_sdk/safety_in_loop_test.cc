@@ -1,0 +1,62 @@
+// The control loop applies the scenario's safety limits whatever the plugins: in the
+// kinematic twin, a disarmed scenario never moves the arm, and a speed limit below the
+// controller's caps how fast it moves.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_process.h"
+#include "test_paths.h"
+
+namespace ggtwin {
+namespace {
+
+nlohmann::json run(const std::string& name, const std::string& safety) {
+  const auto dir = test::scratch_dir(name);
+  std::ofstream(dir / "s.yaml")
+      << "name: " << name
+      << "\nseed: 1\nprotocol:\n  kind: smoke\n  max_cycles: 150\n  control_rate_hz: 100\n"
+         "world:\n  plugin: kinematic_world\n  step_s: 0.001\n"
+         "camera:\n  plugin: file_camera\n"
+         "  folder: ${GGTWIN_SHARED_DATA}/jacquard_samples/1a9fa4c269cfcc1b738e43095496b061\n"
+         "  suffix: _perfect_depth.tiff\n  fx: 886.8\n  fy: 886.8\n  cx: 511.5\n  cy: 511.5\n"
+         "arm:\n  plugin: kinematic_arm\n  start_xyz_m: [0.0, 0.0, 1.50]\n"
+         "gripper: kinematic_gripper\ndetector: nearest_surface_detector\n"
+         "controller:\n  plugin: open_loop\n  max_linear_mps: 0.25\n"
+      << safety;
+  const auto r =
+      test::run_ggtwin("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.exit_code, -1) << r.output;
+  std::ifstream in(dir / "out" / "summary.json");
+  if (!in) {
+    ADD_FAILURE() << "no summary: " << r.output;
+    return {};
+  }
+  return nlohmann::json::parse(in);
+}
+
+double travelled_m(const nlohmann::json& summary) {
+  const auto& p = summary["final_tool_pose"]["xyz_m"];
+  return std::hypot(p[0].get<double>(), p[1].get<double>(), p[2].get<double>() - 1.5);
+}
+
+TEST(SafetyInTheLoop, ADisarmedScenarioNeverMovesTheArm) {
+  const auto s = run("safety_disarmed", "safety:\n  armed: false\n");
+  ASSERT_FALSE(s.is_null());
+  EXPECT_LT(travelled_m(s), 1e-9);
+}
+
+TEST(SafetyInTheLoop, TheSpeedLimitCapsTheController) {
+  const auto free_run = run("safety_free", "");
+  const auto slow = run("safety_slow", "safety:\n  max_linear_mps: 0.02\n");
+  ASSERT_FALSE(free_run.is_null());
+  ASSERT_FALSE(slow.is_null());
+  const double t_s = slow["sim_time_s"].get<double>();
+  EXPECT_GT(travelled_m(free_run), 0.05);
+  EXPECT_LE(travelled_m(slow), 0.02 * t_s + 1e-6);
+  EXPECT_GT(travelled_m(slow), 0.0);
+}
+
+}  // namespace
+}  // namespace ggtwin
