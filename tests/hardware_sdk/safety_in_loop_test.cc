@@ -7,20 +7,32 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.h"
+#include "ggtwin/npy.h"
 #include "test_paths.h"
 
 namespace ggtwin {
 namespace {
 
+// A depth frame of the test's own: a table 1.5 m below the camera, a block on it.
+void write_table_frame(const std::filesystem::path& folder) {
+  std::filesystem::create_directories(folder);
+  const int w = 640, h = 480;
+  std::vector<float> depth_m(static_cast<std::size_t>(w) * h, 1.5f);
+  for (int v = 210; v < 270; ++v)
+    for (int u = 270; u < 370; ++u) depth_m[static_cast<std::size_t>(v) * w + u] = 1.4f;
+  write_npy(folder / "frame_depth.npy", {h, w}, depth_m.data());
+}
+
 nlohmann::json run(const std::string& name, const std::string& safety) {
   const auto dir = test::scratch_dir(name);
+  write_table_frame(dir / "frames");
   std::ofstream(dir / "s.yaml")
       << "name: " << name
       << "\nseed: 1\nprotocol:\n  kind: smoke\n  max_cycles: 150\n  control_rate_hz: 100\n"
          "world:\n  plugin: kinematic_world\n  step_s: 0.001\n"
          "camera:\n  plugin: file_camera\n"
-         "  folder: ${GGTWIN_SHARED_DATA}/jacquard_samples/1a9fa4c269cfcc1b738e43095496b061\n"
-         "  suffix: _perfect_depth.tiff\n  fx: 886.8\n  fy: 886.8\n  cx: 511.5\n  cy: 511.5\n"
+         "  folder: frames\n"
+         "  suffix: _depth.npy\n  fx: 475.0\n  fy: 475.0\n  cx: 319.5\n  cy: 239.5\n"
          "arm:\n  plugin: kinematic_arm\n  start_xyz_m: [0.0, 0.0, 1.50]\n"
          "gripper: kinematic_gripper\ndetector: nearest_surface_detector\n"
          "controller:\n  plugin: open_loop\n  max_linear_mps: 0.25\n"
