@@ -27,8 +27,15 @@ class ControlLoop {
   CycleReport cycle();
   [[nodiscard]] double period_s() const { return period_s_; }
   // Kinematic error (paper Sec. VI-D): the arm receives v_c = v * (I + C) for the
-  // linear velocity (v a row vector), C drawn once per attempt. Identity: none.
-  void set_linear_velocity_error(const Eigen::Matrix3d& I_plus_C) { I_plus_C_ = I_plus_C; }
+  // linear velocity (v a row vector), C drawn once per attempt. Identity: none. As with
+  // a wrong kinematic model, the robot's own idea of where its tool and camera are
+  // follows the commanded v, not v_c: the controller's tool pose and the frames'
+  // camera pose carry the accumulated difference, so only what the camera sees
+  // relative to itself can correct it.
+  void set_linear_velocity_error(const Eigen::Matrix3d& I_plus_C) {
+    I_plus_C_ = I_plus_C;
+    believed_minus_real_m_.setZero();
+  }
   // The scenario's safety limits, applied to every twist before it reaches the arm.
   [[nodiscard]] SafetyLimits& safety() { return safety_; }
 
@@ -40,6 +47,7 @@ class ControlLoop {
   SafetyLimits safety_;
   bool wants_frames_ = true;  // the controller's last word on frames
   Eigen::Matrix3d I_plus_C_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d believed_minus_real_m_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace ggtwin
