@@ -12,11 +12,6 @@ double positive(const Params& p, const std::string& key, double fallback) {
   return v;
 }
 
-Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
-  const double n = v.norm();
-  return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
-}
-
 Eigen::Vector3d clip_axes(const Eigen::Vector3d& v, double limit) {
   return v.cwiseMax(-limit).cwiseMin(limit);
 }

@@ -12,10 +12,7 @@
 
 namespace {
 
-Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
-  const double n = v.norm();
-  return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
-}
+using ggtwin::clip_norm;
 
 class KinematicArm final : public ggtwin::Arm {
  public:

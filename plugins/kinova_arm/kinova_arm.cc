@@ -14,10 +14,7 @@
 
 namespace {
 
-Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
-  const double n = v.norm();
-  return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
-}
+using ggtwin::clip_norm;
 
 class KinovaArm final : public ggtwin::Arm {
  public:

@@ -37,7 +37,7 @@ class NearestSurfaceDetector final : public ggtwin::GraspDetector {
       for (int c = 0; c < img.width; ++c) {
         const float d = img.at(r, c);
         if (!ggtwin::DepthImage::valid(d)) continue;
-        const Eigen::Vector3d p_cam((c - k.cx) / k.fx * d, (r - k.cy) / k.fy * d, d);
+        const Eigen::Vector3d p_cam = k.deproject(c, r, d);
         const auto h = static_cast<float>(R.row(2).dot(p_cam) + t.z());
         height_m[static_cast<std::size_t>(r) * img.width + c] = h;
         top_m = std::max(top_m, h);

@@ -24,10 +24,7 @@ namespace {
 using ggtwin::ros_bridge::PluginNode;
 using Clock = std::chrono::steady_clock;
 
-Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
-  const double n = v.norm();
-  return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
-}
+using ggtwin::clip_norm;
 
 class RosArm final : public ggtwin::Arm {
  public:

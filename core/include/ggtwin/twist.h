@@ -13,4 +13,11 @@ struct Twist {
   [[nodiscard]] bool is_zero() const { return linear_mps.isZero() && angular_radps.isZero(); }
 };
 
+// `v` scaled down to norm `limit` where it is longer (direction kept): the speed
+// limit every arm applies.
+inline Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
+  const double n = v.norm();
+  return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
+}
+
 }  // namespace ggtwin

@@ -8,11 +8,6 @@
 namespace ggtwin::sim {
 namespace {
 
-Eigen::Vector3d clip_norm(const Eigen::Vector3d& v, double limit) {
-  const double n = v.norm();
-  return n > limit ? Eigen::Vector3d(v * (limit / n)) : v;
-}
-
 Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& T,
                                        const Eigen::Isometry3d& target) {
   Eigen::Matrix<double, 6, 1> e;

@@ -9,6 +9,7 @@
 #include "ggtwin/npy.h"
 #include "ggtwin/rig.h"
 #include "ggtwin/seed_derivation.h"
+#include "ggtwin/sim/datagen/grasp_candidates.h"
 #include "ggtwin/sim/grasp_collision.h"
 #include "ggtwin/sim/robot_registry.h"
 
@@ -47,27 +48,12 @@ Json objects_xyz(const PhysicsWorld& world) {
   return out;
 }
 
-// The tool pose that closes on `target`: vertical, closing axis at the grasp angle,
-// `depth_m` below the surface point (as the controllers aim).
-Eigen::Isometry3d grasp_tool_pose(const WorldGrasp& target, double depth_m) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  // Tool z points down (approach), x along the closing direction.
-  const Eigen::Vector3d x(std::cos(target.angle_rad), std::sin(target.angle_rad), 0.0);
-  const Eigen::Vector3d z(0.0, 0.0, -1.0);
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = target.position_m - Eigen::Vector3d(0, 0, depth_m);
-  return T;
-}
-
 bool projects_into(const DepthFrame& frame, const Eigen::Vector3d& p_base) {
   const Eigen::Vector3d p = frame.T_base_camera.inverse() * p_base;
   if (p.z() <= 0.0) return false;
-  const CameraIntrinsics& k = frame.intrinsics;
-  const double u = k.fx * p.x() / p.z() + k.cx;
-  const double v = k.fy * p.y() / p.z() + k.cy;
-  return u >= 0 && v >= 0 && u < k.width && v < k.height;
+  const Eigen::Vector2d uv = frame.intrinsics.project(p);
+  return uv.x() >= 0 && uv.y() >= 0 && uv.x() < frame.intrinsics.width &&
+         uv.y() < frame.intrinsics.height;
 }
 
 int nearest_object(const PhysicsWorld& world, const Eigen::Vector3d& p) {
@@ -221,8 +207,10 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
         GraspCollisionChecker checker(robot.model());
         checker.add_world(world, true);
         const double opening = std::min(target->width_m + 0.015, rig.gripper().state().max_width_m);
-        const GraspCollision c = checker.check_approach(grasp_tool_pose(*target, 0.02), opening,
-                                                        cfg.pregrasp_check_height_m);
+        const GraspCollision c = checker.check_approach(
+            datagen::vertical_tool_pose(target->position_m - Eigen::Vector3d(0, 0, 0.02),
+                                        target->angle_rad),
+            opening, cfg.pregrasp_check_height_m);
         rec["fcl_approach"] = {{"collides", c.collides},
                                {"part", c.part},
                                {"obstacle", c.object_name},
