@@ -4,11 +4,13 @@
 // straight down), all imperfections on. A frame is what sim_camera does per frame:
 // collect the scene's meshes and poses, render, apply the SR300 model. `fps` is the
 // EGL backend's (the raycast backend's where EGL cannot start).
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
 #include "commands.h"
 #include "ggtwin/error.h"
@@ -26,17 +28,26 @@ struct BenchCameraArgs {
   std::string backend = "both";
   std::uint64_t seed = 1;
   bool json = false;
+  int model_threads = 1;
 };
 
 struct BackendResult {
   std::string backend, description, error;
   int frames = 0;
   double wall_s = 0.0, fps = 0.0, valid_fraction = 0.0;
+  // Medians over the timed frames, ms: scene collection, rendering, the SR300 model.
+  double collect_ms = 0.0, render_ms = 0.0, model_ms = 0.0;
 };
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
 
 BackendResult time_backend(const std::string& backend, int frames, sim::BulletWorld& world,
                            const CameraIntrinsics& k, const Eigen::Isometry3d& T_base_camera,
-                           std::uint64_t seed) {
+                           std::uint64_t seed, int model_threads) {
   BackendResult r;
   r.backend = backend;
   sim::DepthRendererOptions ro;
@@ -49,17 +60,36 @@ BackendResult time_backend(const std::string& backend, int frames, sim::BulletWo
     return r;
   }
   r.description = renderer->description();
-  const sim::Sr300Options options;  // all imperfections on
+  sim::Sr300Options options;  // all imperfections on
+  options.threads = model_threads;
   sim::RenderMeshCache cache;
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  std::vector<double> collect_ms, render_ms, model_ms;
   auto frame = [&](std::uint64_t i) {
+    const auto t0 = Clock::now();
     const auto scene = sim::collect_render_scene(world, cache);
-    return sim::apply_sr300_model(renderer->render(scene, k, T_base_camera), k, options, seed, i);
+    const auto t1 = Clock::now();
+    const sim::RenderedDepth clean = renderer->render(scene, k, T_base_camera);
+    const auto t2 = Clock::now();
+    DepthImage image = sim::apply_sr300_model(clean, k, options, seed, i);
+    const auto t3 = Clock::now();
+    collect_ms.push_back(ms(t0, t1));
+    render_ms.push_back(ms(t1, t2));
+    model_ms.push_back(ms(t2, t3));
+    return image;
   };
   frame(0);  // warm-up: meshes, buffers, shader compilation
-  const auto t0 = std::chrono::steady_clock::now();
+  collect_ms.clear(), render_ms.clear(), model_ms.clear();
+  const auto t0 = Clock::now();
   DepthImage last;
   for (int i = 0; i < frames; ++i) last = frame(static_cast<std::uint64_t>(i) + 1);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.collect_ms = median_of(collect_ms);
+  r.render_ms = median_of(render_ms);
+  r.model_ms = median_of(model_ms);
   r.frames = frames;
   r.fps = frames / r.wall_s;
   std::size_t valid = 0;
@@ -83,9 +113,10 @@ int run_bench_camera(const BenchCameraArgs& a) {
 
   std::vector<BackendResult> results;
   if (a.backend == "egl" || a.backend == "both")
-    results.push_back(time_backend("egl", a.frames, world, k, T, a.seed));
+    results.push_back(time_backend("egl", a.frames, world, k, T, a.seed, a.model_threads));
   if (a.backend == "raycast" || a.backend == "both")
-    results.push_back(time_backend("raycast", std::max(5, a.frames / 20), world, k, T, a.seed));
+    results.push_back(
+        time_backend("raycast", std::max(5, a.frames / 20), world, k, T, a.seed, a.model_threads));
   std::optional<double> fps;
   for (const auto& r : results)
     if (r.error.empty() && !fps) fps = r.fps;
@@ -111,6 +142,8 @@ int run_bench_camera(const BenchCameraArgs& a) {
         b["fps"] = r.fps;
         b["ms_per_frame"] = 1e3 / r.fps;
         b["valid_fraction"] = r.valid_fraction;
+        b["median_ms"] = {
+            {"collect", r.collect_ms}, {"render", r.render_ms}, {"sr300_model", r.model_ms}};
       }
       out[r.backend] = b;
     }
@@ -125,7 +158,9 @@ int run_bench_camera(const BenchCameraArgs& a) {
       }
       std::cout << r.backend << ": " << r.frames << " frames in " << r.wall_s << " s: " << r.fps
                 << " fps (" << 1e3 / r.fps << " ms/frame), " << r.valid_fraction * 100
-                << " % valid; " << r.description << "\n";
+                << " % valid; " << r.description << "\n"
+                << "  median ms per frame: collect " << r.collect_ms << ", render " << r.render_ms
+                << ", SR300 model " << r.model_ms << " (" << a.model_threads << " thread(s))\n";
     }
   }
   return 0;
@@ -139,6 +174,10 @@ void add_bench_camera(CLI::App* bench, Runner& run) {
   cam->add_option("--frames", a->frames, "Timed frames (raycast: a twentieth, at least 5)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
+  cam->add_option("--model-threads", a->model_threads,
+                  "Threads of the SR300 model (1: as each attempt of `ggtwin run` uses)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 2));
   cam->add_option("--backend", a->backend, "egl, raycast or both")
       ->capture_default_str()
       ->check(CLI::IsMember({"egl", "raycast", "both"}));

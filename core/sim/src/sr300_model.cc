@@ -30,6 +30,65 @@ float unit_noise(std::uint64_t h) {
   return (s - 2.0f) * 1.7320508f;
 }
 
+// Whether two neighbouring depths lie across a discontinuity: one valid and the other
+// not, or both valid and further apart than thr_m. As 0/1, without branches.
+std::uint8_t depth_jump(float a, float b, float thr_m) {
+  constexpr float kMax = std::numeric_limits<float>::max();
+  const bool va = std::abs(a) <= kMax, vb = std::abs(b) <= kMax;  // isfinite, vectorisable
+  return static_cast<std::uint8_t>((va != vb) | (va & vb & (std::abs(a - b) > thr_m)));
+}
+
+// One row's edge flags e[u]: a jump to the left, right, upper or lower neighbour (up
+// and down may be null at the image border). pair is scratch of `width` bytes. A free
+// function with restrict pointers: byte stores may alias anything, and in a lambda they
+// made the compiler reload every captured value per pixel instead of vectorising.
+void mark_edges(const float* __restrict row, const float* __restrict up,
+                const float* __restrict down, int width, float thr_m, std::uint8_t* __restrict e,
+                std::uint8_t* __restrict pair) {
+  if (width <= 0) return;
+  if (width == 1) {
+    e[0] = 0;
+  } else {
+    for (int u = 0; u + 1 < width; ++u) pair[u] = depth_jump(row[u], row[u + 1], thr_m);
+    e[0] = pair[0];
+    for (int u = 1; u + 1 < width; ++u) e[u] = pair[u - 1] | pair[u];
+    e[width - 1] = pair[width - 2];
+  }
+  if (up != nullptr) {
+    for (int u = 0; u < width; ++u) e[u] |= depth_jump(row[u], up[u], thr_m);
+  }
+  if (down != nullptr) {
+    for (int u = 0; u < width; ++u) e[u] |= depth_jump(row[u], down[u], thr_m);
+  }
+}
+
+struct PixelModel {
+  std::uint64_t key = 0;  // the frame's noise key
+  float lo = 0, hi = 0;   // valid range, m
+  float s0 = 0, s2 = 0;   // noise sigma = s0 + s2 z^2
+  float unit = 0, inv_unit = 0;
+};
+
+// Steps 2-3 on one row: out-of-range or `bad` pixels become NaN, the rest get noise
+// (from the pixel's index in the image) and quantisation. Every pixel is computed and
+// the invalid ones are replaced, so that the loop has no branches.
+template <bool kNoise>
+void finish_row(const float* __restrict z, const std::uint8_t* __restrict bad, int width,
+                std::size_t first_index, const PixelModel& p, float* __restrict out) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const PixelModel m = p;  // locals: the stores below cannot alias them
+  for (int u = 0; u < width; ++u) {
+    const bool ok = (z[u] >= m.lo) & (z[u] <= m.hi) & (bad[u] == 0);
+    float d = ok ? z[u] : 1.0f;  // a harmless stand-in: no NaN or overflow in the int cast
+    if constexpr (kNoise) {
+      d += (m.s0 + m.s2 * d * d) * unit_noise(splitmix64(m.key + first_index + u));
+    }
+    if (m.unit > 0.0f)
+      d = static_cast<float>(static_cast<std::int32_t>(d * m.inv_unit + 0.5f)) * m.unit;
+    out[u] = ok ? d : nan;
+  }
+}
+
 }  // namespace
 
 Sr300Options Sr300Options::ideal() {
@@ -86,7 +145,6 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
   const int W = clean.depth.width, H = clean.depth.height;
   const std::size_t N = clean.depth.depth_m.size();
   const float* z = clean.depth.depth_m.data();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
   auto at = [W](int v, int u) { return static_cast<std::size_t>(v) * W + u; };
   // Every pass writes only the pixels of its own rows (gather form), so rows are split
   // between two threads.
@@ -102,47 +160,45 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
   };
 
   // 1. Discontinuities: a pixel with a 4-neighbour across a jump (or empty while it is
-  // not), then dilated to edge_width_px.
-  std::vector<std::uint8_t> edge(o.edge_invalidation ? N : 0, 0);
-  if (o.edge_invalidation) {
-    const auto thr = static_cast<float>(o.edge_threshold_m);
-    auto jump = [&](float a, float b) {
-      const bool va = std::isfinite(a), vb = std::isfinite(b);
-      return va != vb || (va && std::abs(a - b) > thr);
-    };
+  // not), then dilated to edge_width_px. Branch-free so that the compiler vectorises it.
+  const auto thr = static_cast<float>(o.edge_threshold_m);
+  auto edge_row = [&](int v, std::uint8_t* e, std::uint8_t* pair) {
+    const float* c = z + at(v, 0);
+    mark_edges(c, v > 0 ? c - W : nullptr, v + 1 < H ? c + W : nullptr, W, thr, e, pair);
+  };
+  const int r = o.edge_width_px - 1;
+  // Wider edges need the whole edge map before dilating it; one-pixel edges (the
+  // default) are computed row by row below.
+  std::vector<std::uint8_t> edge(o.edge_invalidation && r > 0 ? N : 0, 0);
+  if (!edge.empty()) {
     parallel_rows([&](int r0, int r1) {
-      for (int v = r0; v < r1; ++v)
-        for (int u = 0; u < W; ++u) {
-          const float c = z[at(v, u)];
-          edge[at(v, u)] =
-              (u > 0 && jump(c, z[at(v, u - 1)])) || (u + 1 < W && jump(c, z[at(v, u + 1)])) ||
-              (v > 0 && jump(c, z[at(v - 1, u)])) || (v + 1 < H && jump(c, z[at(v + 1, u)]));
-        }
+      std::vector<std::uint8_t> pair(static_cast<std::size_t>(W));
+      for (int v = r0; v < r1; ++v) edge_row(v, edge.data() + at(v, 0), pair.data());
     });
   }
-  const int r = o.edge_width_px - 1;
   const bool shadow = o.projector_shadow && o.emitter_baseline_m != 0.0;
   const double fb = k.fx * o.emitter_baseline_m;
   const bool right = o.emitter_baseline_m > 0.0;
-  const std::uint64_t key = frame_key(seed, frame_index, 0);
-  const auto lo = static_cast<float>(o.min_range_m), hi = static_cast<float>(o.max_range_m);
-  const auto s0 = static_cast<float>(o.noise_sigma_base_m);
-  const auto s2 = static_cast<float>(o.noise_sigma_quadratic_per_m2);
-  const auto unit = static_cast<float>(o.depth_unit_m);
-  const float inv_unit = unit > 0.0f ? 1.0f / unit : 0.0f;
+  PixelModel pixel;
+  pixel.key = frame_key(seed, frame_index, 0);
+  pixel.lo = static_cast<float>(o.min_range_m);
+  pixel.hi = static_cast<float>(o.max_range_m);
+  pixel.s0 = static_cast<float>(o.noise_sigma_base_m);
+  pixel.s2 = static_cast<float>(o.noise_sigma_quadratic_per_m2);
+  pixel.unit = static_cast<float>(o.depth_unit_m);
+  pixel.inv_unit = pixel.unit > 0.0f ? 1.0f / pixel.unit : 0.0f;
   const bool has_mask = clean.no_return.size() == N;
   DepthImage out(W, H);
 
   parallel_rows([&](int r0, int r1) {
-    std::vector<std::uint8_t> bad(static_cast<std::size_t>(W));
+    std::vector<std::uint8_t> bad(static_cast<std::size_t>(W)), pair(bad.size());
     for (int v = r0; v < r1; ++v) {
-      std::fill(bad.begin(), bad.end(), 0);
-      if (o.edge_invalidation) {
+      if (!o.edge_invalidation) {
+        std::fill(bad.begin(), bad.end(), 0);
+      } else if (r == 0) {
+        edge_row(v, bad.data(), pair.data());
+      } else {
         for (int u = 0; u < W; ++u) {
-          if (r == 0) {
-            bad[u] = edge[at(v, u)];
-            continue;
-          }
           bool any = false;
           for (int dv = std::max(-r, -v); dv <= std::min(r, H - 1 - v) && !any; ++dv)
             for (int du = std::max(-r, -u); du <= std::min(r, W - 1 - u) && !any; ++du)
@@ -150,6 +206,7 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
           bad[u] = any;
         }
       }
+      const float* zr = z + at(v, 0);
       if (shadow) {
         // Emitter column of each pixel's surface point: u_e = u - fx b / z. Scanning away
         // from the emitter, u_e must keep falling (b > 0) or rising (b < 0); a pixel whose
@@ -158,7 +215,7 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
                                : -std::numeric_limits<double>::infinity();
         for (int i = 0; i < W; ++i) {
           const int u = right ? W - 1 - i : i;
-          const float d = z[at(v, u)];
+          const float d = zr[u];
           if (!std::isfinite(d)) continue;
           const double ue = u - fb / d;
           if (right ? ue > extreme : ue < extreme)
@@ -167,19 +224,16 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
             extreme = ue;
         }
       }
-      // 2.-3. Range, no return, noise, quantisation.
-      for (int u = 0; u < W; ++u) {
-        const std::size_t i = at(v, u);
-        float d = z[i];
-        if (!(d >= lo && d <= hi) || bad[u] || (has_mask && clean.no_return[i])) {
-          out.depth_m[i] = nan;
-          continue;
-        }
-        if (o.noise) d += (s0 + s2 * d * d) * unit_noise(splitmix64(key + i));
-        if (unit > 0.0f)
-          d = static_cast<float>(static_cast<std::int32_t>(d * inv_unit + 0.5f)) * unit;
-        out.depth_m[i] = d;
+      if (has_mask) {
+        const std::uint8_t* m = clean.no_return.data() + at(v, 0);
+        for (int u = 0; u < W; ++u) bad[u] |= m[u];
       }
+      // 2.-3. Range, no return, noise, quantisation.
+      float* dst = out.depth_m.data() + at(v, 0);
+      if (o.noise)
+        finish_row<true>(zr, bad.data(), W, at(v, 0), pixel, dst);
+      else
+        finish_row<false>(zr, bad.data(), W, at(v, 0), pixel, dst);
     }
   });
   return out;
