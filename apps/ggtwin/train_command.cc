@@ -20,6 +20,7 @@ struct TrainArgs {
   int epochs = 0;
   int batch = 8;
   double lr = 1e-3;
+  double q_positive_weight = 1.0;
   std::uint64_t seed = 0;
   int threads = 2;
   std::size_t batches_per_epoch = 0;
@@ -50,6 +51,7 @@ int run_train(const TrainArgs& a) {
   o.epochs = a.epochs;
   o.batch_size = a.batch;
   o.learning_rate = a.lr;
+  o.q_positive_weight = a.q_positive_weight;
   o.seed = a.seed;
   o.threads = a.threads;
   o.augment = !a.no_augment;
@@ -132,6 +134,10 @@ void add_train_command(CLI::App& app, Runner& run) {
                   "Training share when --val is not given (sorted file list, first part trains)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--q-positive-weight", a->q_positive_weight,
+                  "Weight of the Q error on grasp pixels (1: plain MSE, as the reference)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-augment", a->no_augment, "No random rotation and zoom");
   cmd->add_flag("--json", a->json, "Print the per-epoch summary as JSON");
   cmd->callback([&run, a, cmd] {

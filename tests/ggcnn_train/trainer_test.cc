@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "ggcnn/model_file.h"
+#include "ggcnn/train/torch_network.h"
 #include "ggcnn/train/train_loop.h"
 #include "ggtwin/dataset/augmentation.h"
 #include "ggtwin/dataset/ggtwin_format.h"
@@ -76,6 +79,53 @@ TEST(Trainer, FiftyStepsReduceTheLoss) {
   const double after = t.loss(batch).loss;
   EXPECT_EQ(t.steps(), 50);
   EXPECT_LT(after, 0.5 * before) << "before " << before << " after " << after;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, InitialisationIsKaimingUniformWithZeroBiases) {
+  const NetworkModel m = initial_model(Architecture::ggcnn, 3);
+  for (const Layer& l : m.trunk) {
+    if (l.weights.empty()) continue;
+    const double taps = static_cast<double>(l.kernel) * l.kernel;
+    const double fan_in = l.kind == LayerKind::conv ? l.in_channels * taps
+                                                    : l.in_channels * taps / (l.stride * l.stride);
+    const double bound = std::sqrt(6.0 / fan_in);
+    double max_abs = 0.0;
+    for (const float w : l.weights) max_abs = std::max(max_abs, std::abs(static_cast<double>(w)));
+    EXPECT_LE(max_abs, bound) << l.name;
+    EXPECT_GT(max_abs, 0.8 * bound) << l.name;  // spread over the whole range
+    for (const float b : l.bias) EXPECT_EQ(b, 0.0f) << l.name;
+  }
+}
+
+// Mean predicted Q over the pixels whose target is 1.
+double q_on_grasp_pixels(const NetworkModel& m, const TrainingExample& e) {
+  const TorchNetwork net(m);
+  torch::NoGradGuard no_grad;
+  std::vector<float> input = e.input;
+  const auto x = torch::from_blob(input.data(), {1, 1, e.size, e.size}, torch::kFloat32).clone();
+  const torch::Tensor q = net.forward(x).q.reshape({-1});
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < e.targets.q.size(); ++i) {
+    if (e.targets.q[i] == 1.0f) sum += q[static_cast<std::int64_t>(i)].item<double>(), ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+TEST(Trainer, PositiveWeightRaisesQOnGraspPixels) {
+  const auto dir = tiny_dataset("qweight", 2);
+  const auto d = ds::open_dataset("ggtwin:" + dir.string());
+  const auto ex = examples(*d);
+  const std::vector<const TrainingExample*> batch{&ex[0], &ex[1]};
+  auto q_after = [&](double weight) {
+    Trainer t(initial_model(Architecture::ggcnn, 1), 1e-3, 2, weight);
+    for (int i = 0; i < 40; ++i) t.step(batch);
+    return q_on_grasp_pixels(t.model(), ex[0]);
+  };
+  const double plain = q_after(1.0), weighted = q_after(10.0);
+  EXPECT_GT(weighted, plain + 0.03) << "plain " << plain << " weighted " << weighted;
+  EXPECT_THROW(Trainer(initial_model(Architecture::ggcnn, 1), 1e-3, 1, 0.0), ggtwin::InputError);
   std::filesystem::remove_all(dir);
 }
 

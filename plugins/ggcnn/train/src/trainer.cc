@@ -15,18 +15,27 @@
 namespace ggcnn::train {
 namespace {
 
+// Kaiming (He) uniform for ReLU layers, zero biases. PyTorch's default (bound
+// 1/sqrt(fan_in), biases in the same range) left GG-CNN on the "Q = 0 everywhere"
+// plateau: fitting a single Jacquard image, two of three seeds had not left it after 600
+// Adam steps (the input is depth minus its mean, only about +-0.1 m, so the first layers
+// start nearly constant and the biases decide which ReLUs are dead). With this
+// initialisation all seeds tried left it within 300-400 steps.
 void init_layer(Layer& l, std::uint64_t& state) {
   if (l.weights.empty()) return;
-  // ConvTranspose2d weights are [in][out][k][k]: PyTorch's fan_in uses dim 1 either way.
-  const int dim1 = l.kind == LayerKind::conv ? l.in_channels : l.out_channels;
-  const double bound = 1.0 / std::sqrt(static_cast<double>(dim1) * l.kernel * l.kernel);
-  auto uniform = [&] {
+  // Taps that reach one output pixel: a transposed convolution spreads each input over
+  // stride^2 output phases, so each phase sees k^2 / stride^2 taps per input channel.
+  const double taps = static_cast<double>(l.kernel) * l.kernel;
+  const double fan_in = l.kind == LayerKind::conv
+                            ? l.in_channels * taps
+                            : l.in_channels * taps / (static_cast<double>(l.stride) * l.stride);
+  const double bound = std::sqrt(6.0 / fan_in);
+  for (float& w : l.weights) {
     state = ggtwin::dataset::mix_bits(state);
     const double u01 = static_cast<double>(state >> 11) * 0x1.0p-53;
-    return static_cast<float>((2.0 * u01 - 1.0) * bound);
-  };
-  for (float& w : l.weights) w = uniform();
-  for (float& b : l.bias) b = uniform();
+    w = static_cast<float>((2.0 * u01 - 1.0) * bound);
+  }
+  for (float& b : l.bias) b = 0.0f;
 }
 
 }  // namespace
@@ -44,10 +53,14 @@ struct Trainer::Impl {
   TorchNetwork net;
   torch::optim::Adam adam;
   int input_size;
+  double q_positive_weight;
   std::int64_t steps = 0;
 
-  Impl(const NetworkModel& m, double lr)
-      : net(m), adam(net.parameters(), torch::optim::AdamOptions(lr)), input_size(m.input_size) {}
+  Impl(const NetworkModel& m, double lr, double q_weight)
+      : net(m),
+        adam(net.parameters(), torch::optim::AdamOptions(lr)),
+        input_size(m.input_size),
+        q_positive_weight(q_weight) {}
 
   // Packs the batch into [N, 1, S, S] tensors: input and the four targets.
   std::array<torch::Tensor, 5> pack(const std::vector<const TrainingExample*>& batch) const {
@@ -74,7 +87,13 @@ struct Trainer::Impl {
   std::pair<torch::Tensor, StepResult> compute(const std::vector<const TrainingExample*>& batch) {
     const auto t = pack(batch);
     const RawHeads out = net.forward(t[0]);
-    const torch::Tensor lq = torch::mse_loss(out.q, t[1]);
+    // Grasp pixels are a few percent of the image: weighting their error keeps the Q
+    // head from settling on "0 everywhere". The mean stays over all pixels, so weight 1
+    // is exactly the reference's MSE.
+    const torch::Tensor lq =
+        q_positive_weight == 1.0
+            ? torch::mse_loss(out.q, t[1])
+            : ((out.q - t[1]).square() * (1.0 + (q_positive_weight - 1.0) * t[1])).mean();
     const torch::Tensor lc = torch::mse_loss(out.cos2phi, t[2]);
     const torch::Tensor ls = torch::mse_loss(out.sin2phi, t[3]);
     const torch::Tensor lw = torch::mse_loss(out.width, t[4]);
@@ -89,7 +108,9 @@ struct Trainer::Impl {
   }
 };
 
-Trainer::Trainer(const NetworkModel& initial, double learning_rate, int threads) {
+Trainer::Trainer(const NetworkModel& initial, double learning_rate, int threads,
+                 double q_positive_weight) {
+  if (!(q_positive_weight > 0.0)) throw ggtwin::InputError("Q positive weight must be positive");
   // A batch-8 step allocates several ~90 MB activations, above even the CLI's raised
   // 64 MB mmap threshold: glibc maps each with mmap and unmaps it on free, so every step
   // paid tens of thousands of page faults (measured: 1 thread, 4.8 s -> 1.4 s per step on
@@ -98,7 +119,7 @@ Trainer::Trainer(const NetworkModel& initial, double learning_rate, int threads)
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   if (threads > 0) at::set_num_threads(threads);
-  impl_ = std::make_unique<Impl>(initial, learning_rate);
+  impl_ = std::make_unique<Impl>(initial, learning_rate, q_positive_weight);
 }
 
 Trainer::~Trainer() = default;

@@ -24,8 +24,8 @@ struct TrainingExample {
   ggtwin::dataset::GraspTargets targets;
 };
 
-// The architecture's layout with PyTorch's default initialisation (weights and biases
-// uniform in +-1/sqrt(fan_in), fan_in = weight dim 1 * k * k), drawn from `seed`.
+// The architecture's layout with Kaiming-uniform weights (bound sqrt(6 / fan_in), fan_in
+// the taps reaching one output pixel) and zero biases, drawn from `seed`.
 NetworkModel initial_model(Architecture architecture, std::uint64_t seed);
 
 struct StepResult {
@@ -35,8 +35,10 @@ struct StepResult {
 
 class Trainer {
  public:
-  // Sets libtorch's intra-op thread count to `threads`.
-  Trainer(const NetworkModel& initial, double learning_rate, int threads);
+  // Sets libtorch's intra-op thread count to `threads`. q_positive_weight multiplies the
+  // Q head's squared error on pixels whose target is 1 (1: the reference's plain MSE).
+  Trainer(const NetworkModel& initial, double learning_rate, int threads,
+          double q_positive_weight = 1.0);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
