@@ -22,11 +22,14 @@ std::uint64_t frame_key(std::uint64_t seed, std::uint64_t frame_index, std::uint
 }
 
 // Unit variance, zero mean: (sum of four 16-bit uniforms - 2) * sqrt(3).
+// The four are summed as integers and converted once: below 2^24 every partial sum is
+// exact in float too, so this is bit-identical to adding them as floats (and the
+// conversions were most of the model's time).
 float unit_noise(std::uint64_t h) {
   constexpr float scale = 1.0f / 65536.0f;
-  const float s = (static_cast<float>(h & 0xFFFF) + static_cast<float>((h >> 16) & 0xFFFF) +
-                   static_cast<float>((h >> 32) & 0xFFFF) + static_cast<float>(h >> 48) + 2.0f) *
-                  scale;
+  const auto sum = static_cast<std::uint32_t>((h & 0xFFFF) + ((h >> 16) & 0xFFFF) +
+                                              ((h >> 32) & 0xFFFF) + (h >> 48) + 2);
+  const float s = static_cast<float>(static_cast<std::int32_t>(sum)) * scale;
   return (s - 2.0f) * 1.7320508f;
 }
 
@@ -72,7 +75,7 @@ struct PixelModel {
 // Steps 2-3 on one row: out-of-range or `bad` pixels become NaN, the rest get noise
 // (from the pixel's index in the image) and quantisation. Every pixel is computed and
 // the invalid ones are replaced, so that the loop has no branches.
-template <bool kNoise>
+template <bool kNoise, bool kQuantise>
 void finish_row(const float* __restrict z, const std::uint8_t* __restrict bad, int width,
                 std::size_t first_index, const PixelModel& p, float* __restrict out) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -83,8 +86,9 @@ void finish_row(const float* __restrict z, const std::uint8_t* __restrict bad, i
     if constexpr (kNoise) {
       d += (m.s0 + m.s2 * d * d) * unit_noise(splitmix64(m.key + first_index + u));
     }
-    if (m.unit > 0.0f)
+    if constexpr (kQuantise) {
       d = static_cast<float>(static_cast<std::int32_t>(d * m.inv_unit + 0.5f)) * m.unit;
+    }
     out[u] = ok ? d : nan;
   }
 }
@@ -230,10 +234,15 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
       }
       // 2.-3. Range, no return, noise, quantisation.
       float* dst = out.depth_m.data() + at(v, 0);
-      if (o.noise)
-        finish_row<true>(zr, bad.data(), W, at(v, 0), pixel, dst);
+      const bool quantise = pixel.unit > 0.0f;
+      if (o.noise && quantise)
+        finish_row<true, true>(zr, bad.data(), W, at(v, 0), pixel, dst);
+      else if (o.noise)
+        finish_row<true, false>(zr, bad.data(), W, at(v, 0), pixel, dst);
+      else if (quantise)
+        finish_row<false, true>(zr, bad.data(), W, at(v, 0), pixel, dst);
       else
-        finish_row<false>(zr, bad.data(), W, at(v, 0), pixel, dst);
+        finish_row<false, false>(zr, bad.data(), W, at(v, 0), pixel, dst);
     }
   });
   return out;
