@@ -101,8 +101,9 @@ void add_detect_command(CLI::App& app, Runner& run) {
                   "Depth image: float32 TIFF (m), 16-bit PNG (see --depth-scale) or .npy (m)")
       ->required();
   cmd->add_option("--model", a->model,
-                  "Weights: .ggcnn, official PyTorch .pt or Keras .hdf5 (default: official Cornell "
-                  "weights from the shared data)");
+                  "Weights: .ggcnn, official PyTorch .pt or Keras .hdf5 (default: the shipped "
+                  "plugins/ggcnn/models/ggcnn_twin.ggcnn; GG-CNN2: the official weights "
+                  "from the shared data)");
   cmd->add_option("--arch", a->arch, "ggcnn or ggcnn2 (checked against the file)")
       ->check(CLI::IsMember({"ggcnn", "ggcnn2"}));
   cmd->add_option("--crop", a->crop,

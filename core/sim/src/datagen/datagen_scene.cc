@@ -106,7 +106,7 @@ Scene make_scene(const SceneOptions& o, const BulletWorldConfig& world_config, R
   const Eigen::Vector3d aim3(aim.x(), aim.y(), world_config.table_top_z_m);
   const Eigen::Vector3d position = aim3 - (height_m / std::cos(tilt)) * forward;
   const Eigen::Vector3d right(std::cos(roll), std::sin(roll), 0.0);
-  // A right hint along the view axis cannot happen: the tilt is at most a few degrees.
+  // A right hint along the view axis cannot happen: the tilt stays far from 90 degrees.
   scene.T_base_camera = look_along(position, forward, right);
   return scene;
 }

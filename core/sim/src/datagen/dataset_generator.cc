@@ -75,6 +75,7 @@ json settings_json(const DatagenOptions& o, const ImageOptions& io) {
               {"force_limit_n", io.trial.force_limit_n},
               {"lift_m", io.trial.lift_m},
               {"camera_height_m", {io.scene.camera_height_min_m, io.scene.camera_height_max_m}},
+              {"camera_max_tilt_deg", io.scene.camera_max_tilt_rad * 180.0 / M_PI},
               {"imperfections", io.camera.noise}};
 }
 

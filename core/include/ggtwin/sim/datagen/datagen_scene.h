@@ -30,8 +30,11 @@ struct SceneOptions {
   int clutter_min = 3, clutter_max = 8;
   // Camera: optical centre this high above the table, its axis tilted up to max_tilt
   // from the vertical through an aim point near an object, rolled at random about it.
+  // The Mico's wrist camera looks 14 deg off the vertical when the tool points straight
+  // down (both controllers keep it so): a model trained on views within 8 deg put its
+  // grasps on the table in the twin, reading the tilted table's depth ramp as relief.
   double camera_height_min_m = 0.27, camera_height_max_m = 0.50;
-  double camera_max_tilt_rad = 8.0 * M_PI / 180.0;
+  double camera_max_tilt_rad = 20.0 * M_PI / 180.0;
   double aim_jitter_m = 0.02;
 };
 
