@@ -20,7 +20,7 @@ struct TrainArgs {
   int epochs = 0;
   int batch = 8;
   double lr = 1e-3;
-  double q_positive_weight = 1.0;
+  double grasp_pixel_weight = 1.0;
   std::uint64_t seed = 0;
   int threads = 2;
   std::size_t batches_per_epoch = 0;
@@ -51,7 +51,7 @@ int run_train(const TrainArgs& a) {
   o.epochs = a.epochs;
   o.batch_size = a.batch;
   o.learning_rate = a.lr;
-  o.q_positive_weight = a.q_positive_weight;
+  o.grasp_pixel_weight = a.grasp_pixel_weight;
   o.seed = a.seed;
   o.threads = a.threads;
   o.augment = !a.no_augment;
@@ -134,8 +134,9 @@ void add_train_command(CLI::App& app, Runner& run) {
                   "Training share when --val is not given (sorted file list, first part trains)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--q-positive-weight", a->q_positive_weight,
-                  "Weight of the Q error on grasp pixels (1: plain MSE, as the reference)")
+  cmd->add_option(
+         "--grasp-pixel-weight", a->grasp_pixel_weight,
+         "Weight of the four heads' errors on grasp pixels (1: plain MSE, as the reference)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-augment", a->no_augment, "No random rotation and zoom");

@@ -156,7 +156,7 @@ std::vector<EpochSummary> train_ggcnn(const ds::GraspDataset& train_set,
   }
   std::filesystem::create_directories(o.out_dir);
 
-  Trainer trainer(start, o.learning_rate, o.threads, o.q_positive_weight);
+  Trainer trainer(start, o.learning_rate, o.threads, o.grasp_pixel_weight);
   if (o.resume) trainer.load_optimizer(checkpoint_adam_path(*o.resume));
   const int size = start.input_size;
   SampleCache cache(train_set);
@@ -233,7 +233,7 @@ std::vector<EpochSummary> train_ggcnn(const ds::GraspDataset& train_set,
                     {"steps", trainer.steps()},
                     {"batch_size", o.batch_size},
                     {"learning_rate", o.learning_rate},
-                    {"q_positive_weight", o.q_positive_weight},
+                    {"grasp_pixel_weight", o.grasp_pixel_weight},
                     {"threads", o.threads},
                     {"augment", o.augment},
                     {"batches_per_epoch", o.batches_per_epoch},

@@ -53,14 +53,14 @@ struct Trainer::Impl {
   TorchNetwork net;
   torch::optim::Adam adam;
   int input_size;
-  double q_positive_weight;
+  double grasp_pixel_weight;
   std::int64_t steps = 0;
 
   Impl(const NetworkModel& m, double lr, double q_weight)
       : net(m),
         adam(net.parameters(), torch::optim::AdamOptions(lr)),
         input_size(m.input_size),
-        q_positive_weight(q_weight) {}
+        grasp_pixel_weight(q_weight) {}
 
   // Packs the batch into [N, 1, S, S] tensors: input and the four targets.
   std::array<torch::Tensor, 5> pack(const std::vector<const TrainingExample*>& batch) const {
@@ -87,16 +87,17 @@ struct Trainer::Impl {
   std::pair<torch::Tensor, StepResult> compute(const std::vector<const TrainingExample*>& batch) {
     const auto t = pack(batch);
     const RawHeads out = net.forward(t[0]);
-    // Grasp pixels are a few percent of the image: weighting their error keeps the Q
-    // head from settling on "0 everywhere". The mean stays over all pixels, so weight 1
-    // is exactly the reference's MSE.
-    const torch::Tensor lq =
-        q_positive_weight == 1.0
-            ? torch::mse_loss(out.q, t[1])
-            : ((out.q - t[1]).square() * (1.0 + (q_positive_weight - 1.0) * t[1])).mean();
-    const torch::Tensor lc = torch::mse_loss(out.cos2phi, t[2]);
-    const torch::Tensor ls = torch::mse_loss(out.sin2phi, t[3]);
-    const torch::Tensor lw = torch::mse_loss(out.width, t[4]);
+    // Grasp pixels are a few percent of the image: weighting their errors keeps the heads
+    // from settling on the background's targets (Q = 0, angle 0) everywhere. The mean
+    // stays over all pixels, so weight 1 is exactly the reference's four MSE terms.
+    auto loss = [&](const torch::Tensor& out_head, const torch::Tensor& target) {
+      if (grasp_pixel_weight == 1.0) return torch::mse_loss(out_head, target);
+      return ((out_head - target).square() * (1.0 + (grasp_pixel_weight - 1.0) * t[1])).mean();
+    };
+    const torch::Tensor lq = loss(out.q, t[1]);
+    const torch::Tensor lc = loss(out.cos2phi, t[2]);
+    const torch::Tensor ls = loss(out.sin2phi, t[3]);
+    const torch::Tensor lw = loss(out.width, t[4]);
     const torch::Tensor total = lq + lc + ls + lw;
     StepResult r;
     r.loss = total.item<double>();
@@ -109,8 +110,8 @@ struct Trainer::Impl {
 };
 
 Trainer::Trainer(const NetworkModel& initial, double learning_rate, int threads,
-                 double q_positive_weight) {
-  if (!(q_positive_weight > 0.0)) throw ggtwin::InputError("Q positive weight must be positive");
+                 double grasp_pixel_weight) {
+  if (!(grasp_pixel_weight > 0.0)) throw ggtwin::InputError("grasp pixel weight must be positive");
   // A batch-8 step allocates several ~90 MB activations, above even the CLI's raised
   // 64 MB mmap threshold: glibc maps each with mmap and unmaps it on free, so every step
   // paid tens of thousands of page faults (measured: 1 thread, 4.8 s -> 1.4 s per step on
@@ -119,7 +120,7 @@ Trainer::Trainer(const NetworkModel& initial, double learning_rate, int threads,
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   if (threads > 0) at::set_num_threads(threads);
-  impl_ = std::make_unique<Impl>(initial, learning_rate, q_positive_weight);
+  impl_ = std::make_unique<Impl>(initial, learning_rate, grasp_pixel_weight);
 }
 
 Trainer::~Trainer() = default;

@@ -26,7 +26,7 @@ struct TrainOptions {
   int epochs = 30;  // total, counting epochs done before a resume
   int batch_size = 8;
   double learning_rate = 1e-3;
-  double q_positive_weight = 1.0;  // Trainer: weight of the Q error on grasp pixels
+  double grasp_pixel_weight = 1.0;  // Trainer: weight of the errors on grasp pixels
   std::uint64_t seed = 0;
   int threads = 2;
   bool augment = true;

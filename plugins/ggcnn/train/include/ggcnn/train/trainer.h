@@ -35,10 +35,10 @@ struct StepResult {
 
 class Trainer {
  public:
-  // Sets libtorch's intra-op thread count to `threads`. q_positive_weight multiplies the
-  // Q head's squared error on pixels whose target is 1 (1: the reference's plain MSE).
+  // Sets libtorch's intra-op thread count to `threads`. grasp_pixel_weight multiplies the
+  // four heads' squared errors on grasp pixels (target Q = 1); 1: the reference's MSE.
   Trainer(const NetworkModel& initial, double learning_rate, int threads,
-          double q_positive_weight = 1.0);
+          double grasp_pixel_weight = 1.0);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
