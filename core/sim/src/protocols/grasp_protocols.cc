@@ -95,8 +95,10 @@ class GraspProtocol final : public Protocol {
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::max(1, std::min<int>(threads, static_cast<int>(todo.size())));
     // One core per attempt: Mesa's software rasteriser would otherwise start a thread
-    // per core in every attempt's camera. The user's own setting wins.
-    if (threads > 1) setenv("LP_NUM_THREADS", "1", 0);
+    // per core in every attempt's camera. 0 rasterises in the attempt's own thread, which
+    // also saves the hand-over to a rasteriser thread (measured: 4.4 -> 3.7 ms a frame).
+    // The user's own setting wins.
+    setenv("LP_NUM_THREADS", "0", 0);
     ctx.out << ctx.scenario.name << ": protocol " << protocol_name(kind_) << ", "
             << cfg.objects.size() << " objects, " << cfg.controllers.size() << " controller(s), "
             << cfg.sigmas.size() << " sigma(s), " << jobs.size() << " jobs";
