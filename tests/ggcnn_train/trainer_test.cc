@@ -113,7 +113,44 @@ double q_on_grasp_pixels(const NetworkModel& m, const TrainingExample& e) {
   return n > 0 ? sum / n : 0.0;
 }
 
-TEST(Trainer, PositiveWeightRaisesQOnGraspPixels) {
+TEST(Trainer, GraspPixelWeightMultipliesEachHeadsErrorOnGraspPixels) {
+  const auto dir = tiny_dataset("qweight_def", 1);
+  const auto d = ds::open_dataset("ggtwin:" + dir.string());
+  const auto ex = examples(*d);
+  const std::vector<const TrainingExample*> batch{&ex[0]};
+  const NetworkModel m = initial_model(Architecture::ggcnn, 4);
+  const StepResult plain = Trainer(m, 1e-3, 1, 1.0).loss(batch);
+  const StepResult weighted = Trainer(m, 1e-3, 1, 10.0).loss(batch);
+  // By hand: mean over pixels of err^2 * (1 + 9 * [Q target = 1]).
+  const TorchNetwork net(m);
+  torch::NoGradGuard no_grad;
+  std::vector<float> input = ex[0].input;
+  const auto x = torch::from_blob(input.data(), {1, 1, ex[0].size, ex[0].size}).clone();
+  const RawHeads out = net.forward(x);
+  const torch::Tensor heads[4] = {out.q, out.cos2phi, out.sin2phi, out.width};
+  const std::vector<float>* targets[4] = {&ex[0].targets.q, &ex[0].targets.cos2phi,
+                                          &ex[0].targets.sin2phi, &ex[0].targets.width};
+  const double got_plain[4] = {plain.q_loss, plain.cos_loss, plain.sin_loss, plain.width_loss};
+  const double got[4] = {weighted.q_loss, weighted.cos_loss, weighted.sin_loss,
+                         weighted.width_loss};
+  for (int h = 0; h < 4; ++h) {
+    const torch::Tensor p = heads[h].reshape({-1}).to(torch::kFloat64);
+    double sum = 0.0, sum_plain = 0.0;
+    for (std::size_t i = 0; i < targets[h]->size(); ++i) {
+      const double e = p[static_cast<std::int64_t>(i)].item<double>() - (*targets[h])[i];
+      sum_plain += e * e;
+      sum += e * e * (ex[0].targets.q[i] == 1.0f ? 10.0 : 1.0);
+    }
+    const auto n = static_cast<double>(targets[h]->size());
+    EXPECT_NEAR(got_plain[h], sum_plain / n, 1e-5 * sum_plain / n + 1e-9) << "head " << h;
+    EXPECT_NEAR(got[h], sum / n, 1e-5 * sum / n + 1e-9) << "head " << h;
+    EXPECT_GT(got[h], got_plain[h]) << "head " << h;  // the box's grasp pixels count
+  }
+  EXPECT_THROW(Trainer(m, 1e-3, 1, 0.0), ggtwin::InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, GraspPixelWeightRaisesQOnGraspPixels) {
   const auto dir = tiny_dataset("qweight", 2);
   const auto d = ds::open_dataset("ggtwin:" + dir.string());
   const auto ex = examples(*d);
@@ -123,9 +160,9 @@ TEST(Trainer, PositiveWeightRaisesQOnGraspPixels) {
     for (int i = 0; i < 40; ++i) t.step(batch);
     return q_on_grasp_pixels(t.model(), ex[0]);
   };
+  // Deterministic (fixed seed and threads): without the weight both runs are identical.
   const double plain = q_after(1.0), weighted = q_after(10.0);
-  EXPECT_GT(weighted, plain + 0.03) << "plain " << plain << " weighted " << weighted;
-  EXPECT_THROW(Trainer(initial_model(Architecture::ggcnn, 1), 1e-3, 1, 0.0), ggtwin::InputError);
+  EXPECT_GT(weighted, plain) << "plain " << plain << " weighted " << weighted;
   std::filesystem::remove_all(dir);
 }
 
