@@ -11,6 +11,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/render_depth.h"
+#include "ggtwin/transforms.h"
 
 namespace ggtwin::sim::test {
 
@@ -18,14 +19,7 @@ namespace ggtwin::sim::test {
 inline Eigen::Isometry3d camera_pose(const Eigen::Vector3d& position,
                                      const Eigen::Vector3d& forward,
                                      const Eigen::Vector3d& right_hint) {
-  const Eigen::Vector3d z = forward.normalized();
-  const Eigen::Vector3d x = (right_hint - right_hint.dot(z) * z).normalized();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = position;
-  return T;
+  return optical_frame_looking_along(position, forward, right_hint);
 }
 
 // Straight down from `height_m` above the workspace centre.

@@ -5,6 +5,7 @@
 
 #include "ggtwin/error.h"
 #include "ggtwin/sim/datagen/procedural_objects.h"
+#include "ggtwin/transforms.h"
 
 namespace ggtwin::sim::datagen {
 
@@ -48,19 +49,6 @@ std::vector<ObjectSpec> draw_objects(const SceneOptions& o, SceneKind kind, Rng&
     }
   }
   return out;
-}
-
-// Optical frame at `position` looking along `forward`, image x along `right_hint`.
-Eigen::Isometry3d look_along(const Eigen::Vector3d& position, const Eigen::Vector3d& forward,
-                             const Eigen::Vector3d& right_hint) {
-  const Eigen::Vector3d z = forward.normalized();
-  const Eigen::Vector3d x = (right_hint - right_hint.dot(z) * z).normalized();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = position;
-  return T;
 }
 
 }  // namespace
@@ -107,7 +95,7 @@ Scene make_scene(const SceneOptions& o, const BulletWorldConfig& world_config, R
   const Eigen::Vector3d position = aim3 - (height_m / std::cos(tilt)) * forward;
   const Eigen::Vector3d right(std::cos(roll), std::sin(roll), 0.0);
   // A right hint along the view axis cannot happen: the tilt stays far from 90 degrees.
-  scene.T_base_camera = look_along(position, forward, right);
+  scene.T_base_camera = optical_frame_looking_along(position, forward, right);
   return scene;
 }
 

@@ -20,7 +20,7 @@ namespace {
 // plateau: fitting a single Jacquard image, two of three seeds had not left it after 600
 // Adam steps (the input is depth minus its mean, only about +-0.1 m, so the first layers
 // start nearly constant and the biases decide which ReLUs are dead). With this
-// initialisation all seeds tried left it within 300-400 steps.
+// initialisation all three began to leave it by step 400.
 void init_layer(Layer& l, std::uint64_t& state) {
   if (l.weights.empty()) return;
   // Taps that reach one output pixel: a transposed convolution spreads each input over
@@ -56,11 +56,11 @@ struct Trainer::Impl {
   double grasp_pixel_weight;
   std::int64_t steps = 0;
 
-  Impl(const NetworkModel& m, double lr, double q_weight)
+  Impl(const NetworkModel& m, double lr, double pixel_weight)
       : net(m),
         adam(net.parameters(), torch::optim::AdamOptions(lr)),
         input_size(m.input_size),
-        grasp_pixel_weight(q_weight) {}
+        grasp_pixel_weight(pixel_weight) {}
 
   // Packs the batch into [N, 1, S, S] tensors: input and the four targets.
   std::array<torch::Tensor, 5> pack(const std::vector<const TrainingExample*>& batch) const {
@@ -90,9 +90,11 @@ struct Trainer::Impl {
     // Grasp pixels are a few percent of the image: weighting their errors keeps the heads
     // from settling on the background's targets (Q = 0, angle 0) everywhere. The mean
     // stays over all pixels, so weight 1 is exactly the reference's four MSE terms.
+    const torch::Tensor pixel_weight =
+        grasp_pixel_weight == 1.0 ? torch::Tensor() : 1.0 + (grasp_pixel_weight - 1.0) * t[1];
     auto loss = [&](const torch::Tensor& out_head, const torch::Tensor& target) {
-      if (grasp_pixel_weight == 1.0) return torch::mse_loss(out_head, target);
-      return ((out_head - target).square() * (1.0 + (grasp_pixel_weight - 1.0) * t[1])).mean();
+      if (!pixel_weight.defined()) return torch::mse_loss(out_head, target);
+      return ((out_head - target).square() * pixel_weight).mean();
     };
     const torch::Tensor lq = loss(out.q, t[1]);
     const torch::Tensor lc = loss(out.cos2phi, t[2]);
