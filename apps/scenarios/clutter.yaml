@@ -18,7 +18,7 @@ camera:
   model_threads: 1  # one core per attempt
 arm:
   plugin: sim_arm
-  start_xyz_m: [0.45, 0.0, 0.32]
+  start_xyz_m: [0.45, -0.062, 0.32]  # camera ~400 mm up; image centre over the workspace centre
 gripper: sim_gripper
 detector:
   plugin: ggcnn
