@@ -2,7 +2,8 @@
 # The project's own procedural stand-ins: compounds of primitives and generated hulls
 # with the real items' approximate sizes and masses. Deformable items (teddy_bear,
 # cable) are rigid stand-ins. no_depth_return marks what the paper calls perceptually
-# challenging for the SR300 (black clamp, black screwdriver handle).
+# challenging for the SR300 (black clamp, black screwdriver handle; a part may override
+# its object's flag, as the screwdriver's metal shaft does).
 # Object frame: origin near the centre, lying on the table in its natural pose.
 set: household
 description: "12 household objects of varying size, shape and difficulty (GG-CNN Sec. V-B)"
@@ -32,6 +33,7 @@ objects:
       - cylinder: {radius_m: 0.003, height_m: 0.100}
         xyz_m: [0.045, 0, 0]
         rpy_rad: [0, 1.5708, 0]
+        no_depth_return: false   # the metal shaft returns depth
   - name: marker
     mass_kg: 0.015
     friction: 0.6

@@ -212,7 +212,7 @@ TEST(Render, HouseholdSceneIsLean) {
   world.drop_objects(load_object_manifest(default_objects_dir() / "household.yaml").objects, 5);
   RenderMeshCache cache;
   const auto scene = collect_render_scene(world, cache);
-  EXPECT_EQ(scene.size(), 13u);  // table + 12 objects
+  EXPECT_EQ(scene.size(), 14u);  // table + 12 objects, the screwdriver as two parts
   EXPECT_LT(triangle_count(scene), 10000u);
 }
 

@@ -187,6 +187,45 @@ TEST(Sr300, NoDepthReturnObjectGivesNaNWithEgl) {
   EXPECT_NEAR(count_nan(d), area, 0.05 * area);
 }
 
+// Two 5 x 10 cm boxes side by side in one object: the one at -x flagged black (the
+// object's flag), the one at +x overriding it (a screwdriver's metal shaft).
+void expect_only_the_black_part_vanishes(DepthRenderer& r) {
+  ObjectSpec o = box_spec({0.05, 0.1, 0.04}, true);
+  o.parts[0].T_object_part.translation() = Eigen::Vector3d(-0.03, 0, 0);
+  ShapePart shaft = o.parts[0];
+  shaft.T_object_part.translation() = Eigen::Vector3d(0.03, 0, 0);
+  shaft.no_depth_return = false;
+  o.parts.push_back(shaft);
+  BulletWorld world;
+  world.add_object(o, at(0.45, 0.0, 0.02));
+  RenderMeshCache cache;
+  const CameraIntrinsics k = sr300_intrinsics();
+  const Eigen::Isometry3d T_base_camera = test::looking_down(0.5);
+  const DepthImage d =
+      apply_sr300_model(r.render(collect_render_scene(world, cache), k, T_base_camera), k,
+                        Sr300Options::ideal(), 1, 0);
+  auto depth_over = [&](double x_m) {  // at base (x_m, 0, box top)
+    const Eigen::Vector2d uv = k.project(T_base_camera.inverse() * Eigen::Vector3d(x_m, 0, 0.04));
+    return d.at(static_cast<int>(std::lround(uv.y())), static_cast<int>(std::lround(uv.x())));
+  };
+  EXPECT_TRUE(std::isnan(depth_over(0.45 - 0.03)));
+  EXPECT_NEAR(depth_over(0.45 + 0.03), 0.46, 1e-3);
+  EXPECT_NEAR(d.at(10, 10), 0.5, 1e-4);
+  // Only the black half is missing: (fx 0.05 / 0.46) x (fx 0.1 / 0.46) pixels.
+  const double area = (k.fx * 0.05 / 0.46) * (k.fx * 0.1 / 0.46);
+  EXPECT_NEAR(count_nan(d), area, 0.08 * area);
+}
+
+TEST(Sr300, APartOverridingItsObjectsNoReturnFlagIsSeen) {
+  auto r = raycast();
+  expect_only_the_black_part_vanishes(*r);
+}
+
+TEST(Sr300, APartOverridingItsObjectsNoReturnFlagIsSeenWithEgl) {
+  GGTWIN_RENDERER_OR_SKIP(egl, "egl");
+  expect_only_the_black_part_vanishes(*egl);
+}
+
 TEST(Sr300, FrameDropsFollowTheProbabilityAndTheSeed) {
   Sr300Options o;
   EXPECT_FALSE(sr300_frame_dropped(o, 1, 0));

@@ -66,6 +66,27 @@ TEST(ManifestErrors, OtherMistakesAreRefused) {
             std::string::npos);
 }
 
+TEST(Manifest, APartMayOverrideItsObjectsNoDepthReturn) {
+  const ObjectManifest m = parse_object_manifest(
+      "set: test\nobjects:\n  - name: screwdriver\n    mass_kg: 0.1\n"
+      "    no_depth_return: true\n    parts:\n"
+      "      - cylinder: {radius_m: 0.01, height_m: 0.09}\n"
+      "      - ring: {inner_radius_m: 0.01, outer_radius_m: 0.02, height_m: 0.01, segments: 4}\n"
+      "        no_depth_return: false\n",
+      "ok.yaml", {});
+  const ObjectSpec& o = m.objects.at(0);
+  ASSERT_EQ(o.parts.size(), 5u);  // the cylinder, the ring's four sectors
+  EXPECT_TRUE(o.no_depth_return);
+  EXPECT_FALSE(o.parts[0].no_depth_return.has_value());
+  for (std::size_t i = 1; i < o.parts.size(); ++i) EXPECT_EQ(o.parts[i].no_depth_return, false);
+  // In the world: the object is not wholly invisible, and its parts say which is.
+  BulletWorld world;
+  world.add_object(o, Eigen::Isometry3d::Identity());
+  const SimObject seen = world.objects().at(0);
+  EXPECT_FALSE(seen.no_depth_return);
+  EXPECT_EQ(seen.part_no_depth_return, (std::vector<bool>{true, false, false, false, false}));
+}
+
 TEST(MeshErrors, MalformedObjNamesFileAndLine) {
   const auto dir = test::scratch_dir("sim_world_mesh");
   { std::ofstream(dir / "bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n"; }

@@ -237,6 +237,9 @@ std::vector<SimObject> BulletWorld::objects() const {
     o.id = id;
     o.name = b->name;
     o.no_depth_return = b->no_depth_return;
+    const std::vector<bool>& parts = b->shape->child_no_depth_return;
+    if (std::find(parts.begin(), parts.end(), !b->no_depth_return) != parts.end())
+      o.part_no_depth_return = parts;
     o.body = b->rigid.get();
     o.T_base_object = to_eigen(b->rigid->getWorldTransform() * b->shape->T_object_com.inverse());
     out.push_back(o);
@@ -254,8 +257,9 @@ int BulletWorld::add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_b
   auto b = std::make_unique<Body>();
   b->id = next_object_id_;
   b->name = spec.name;
-  b->no_depth_return = spec.no_depth_return;
   b->shape = build_object_shape(spec);
+  const std::vector<bool>& parts = b->shape->child_no_depth_return;
+  b->no_depth_return = std::all_of(parts.begin(), parts.end(), [](bool f) { return f; });
   const btTransform T_com = to_bt(T_base_object) * b->shape->T_object_com;
   b->motion = std::make_unique<btDefaultMotionState>(T_com);
   btRigidBody::btRigidBodyConstructionInfo ci(s(spec.mass_kg), b->motion.get(),

@@ -100,7 +100,19 @@ void add_chain(const Params& c, const Eigen::Isometry3d& T, std::vector<ShapePar
   }
 }
 
+void add_shape_part(const Params& p, std::vector<ShapePart>& out);
+
+// One manifest part (which may expand into several convex parts: rings, chains), with
+// its optional no_depth_return override applied to each.
 void add_part(const Params& p, std::vector<ShapePart>& out) {
+  const std::size_t first = out.size();
+  std::optional<bool> no_return;
+  if (p.has("no_depth_return")) no_return = p.get_bool("no_depth_return", false);
+  add_shape_part(p, out);
+  for (std::size_t i = first; i < out.size(); ++i) out[i].no_depth_return = no_return;
+}
+
+void add_shape_part(const Params& p, std::vector<ShapePart>& out) {
   static const std::vector<std::string> kinds = {
       "box", "sphere", "cylinder", "capsule", "hull", "ellipsoid", "ring", "chain", "mesh"};
   std::string kind;

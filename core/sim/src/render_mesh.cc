@@ -277,8 +277,11 @@ void RenderMeshCache::prune_unused() {
 std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMeshCache& cache,
                                                  bool include_robot_links) {
   std::map<const btCollisionObject*, bool> no_return;
-  for (const SimObject& o : world.objects())
+  std::map<const btCollisionObject*, std::vector<bool>> part_no_return;
+  for (const SimObject& o : world.objects()) {
     if (o.no_depth_return) no_return[o.body] = true;
+    if (!o.part_no_depth_return.empty()) part_no_return[o.body] = o.part_no_depth_return;
+  }
   std::vector<RenderInstance> out;
   const btCollisionObjectArray& objs = world.dynamics().getCollisionObjectArray();
   out.reserve(static_cast<std::size_t>(objs.size()));
@@ -287,6 +290,23 @@ std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMesh
     const btCollisionShape* shape = body->getCollisionShape();
     if (!shape) continue;
     if (!include_robot_links && btMultiBodyLinkCollider::upcast(body) != nullptr) continue;
+    const auto parts = part_no_return.find(body);
+    if (parts != part_no_return.end() && shape->isCompound()) {
+      // Some parts return depth and some do not: one instance per part.
+      const auto& c = static_cast<const btCompoundShape&>(*shape);
+      const Eigen::Isometry3d T_base_body = to_eigen(body->getWorldTransform());
+      for (int k = 0; k < c.getNumChildShapes(); ++k) {
+        RenderInstance inst;
+        inst.mesh = cache.get(*c.getChildShape(k), &inst.mesh_key);
+        if (inst.mesh->triangles.empty()) continue;
+        inst.T_base_mesh = T_base_body * to_eigen(c.getChildTransform(k));
+        inst.no_depth_return = static_cast<std::size_t>(k) < parts->second.size() &&
+                               parts->second[static_cast<std::size_t>(k)];
+        inst.body = body;
+        out.push_back(std::move(inst));
+      }
+      continue;
+    }
     RenderInstance inst;
     inst.mesh = cache.get(*shape, &inst.mesh_key);
     if (inst.mesh->triangles.empty()) continue;

@@ -9,7 +9,8 @@
 //       mass_kg: 0.25             # required
 //       friction: 0.8             # optional: friction, rolling_friction_m,
 //       scale: 1.0                #   restitution, scale, no_depth_return
-//       parts:                    # each part: one shape key, optional xyz_m / rpy_rad
+//       parts:                    # each part: one shape key, optional xyz_m / rpy_rad,
+//                                 #   optional no_depth_return (overrides the object's)
 //         - cylinder: {radius_m: 0.04, height_m: 0.1}
 //           xyz_m: [0, 0, 0.05]
 //         - ring: {inner_radius_m: 0.02, outer_radius_m: 0.03, height_m: 0.01,

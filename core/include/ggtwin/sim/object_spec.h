@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct ShapePart {
   int max_hulls = 16;
   double concavity_m = 0.01;
   Eigen::Isometry3d T_object_part = Eigen::Isometry3d::Identity();
+  // Overrides the object's no_depth_return for this part (e.g. a black handle on a
+  // metal shaft: only the handle is invisible to the depth camera).
+  std::optional<bool> no_depth_return;
 };
 
 struct ObjectSpec {
@@ -37,7 +41,7 @@ struct ObjectSpec {
   double rolling_friction = 0.0005;  // m; stops spheres rolling forever
   double restitution = 0.0;
   double scale = 1.0;            // uniform scale applied to every part (and mesh)
-  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing
+  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing (parts may override)
   std::vector<ShapePart> parts;  // at least one
   std::string source;            // "file:line:column" of the manifest entry
 };

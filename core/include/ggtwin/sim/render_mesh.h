@@ -1,7 +1,8 @@
 // A triangle-mesh view of a Bullet world's collision shapes, for the depth renderers
 // (render_depth.h). Primitives are tessellated leanly (software rasterisers pay about
 // 0.55 us per triangle), convex hulls become their hull faces, compounds are merged into
-// one mesh in the compound's frame. Meshes are cached per shape.
+// one mesh in the compound's frame (except objects whose parts differ in
+// no_depth_return: one instance per part). Meshes are cached per shape.
 //
 // Geometry conventions: boxes and cylinders use Bullet's extents with margin (the sizes
 // they were built with); spheres and capsules their radius; hulls are drawn as the hull
