@@ -1,4 +1,4 @@
-// `ggtwin bench camera [--frames N] [--backend egl|raycast|both] [--seed S] [--json]`:
+// `ggtwin bench camera [--frames N] [--backend egl|raycast|both] [--seed S] [--no-cull] [--json]`:
 // frames per second of the simulated SR300 at 640x480 on the household scene (12
 // objects box-dropped by BulletWorld, camera 0.4 m above the workspace centre looking
 // straight down), all imperfections on. A frame is what sim_camera does per frame:
@@ -29,6 +29,7 @@ struct BenchCameraArgs {
   std::uint64_t seed = 1;
   bool json = false;
   int model_threads = 1;
+  bool no_cull = false;
 };
 
 struct BackendResult {
@@ -47,11 +48,12 @@ double median_of(std::vector<double> v) {
 
 BackendResult time_backend(const std::string& backend, int frames, sim::BulletWorld& world,
                            const CameraIntrinsics& k, const Eigen::Isometry3d& T_base_camera,
-                           std::uint64_t seed, int model_threads) {
+                           std::uint64_t seed, int model_threads, bool cull) {
   BackendResult r;
   r.backend = backend;
   sim::DepthRendererOptions ro;
   ro.backend = backend;
+  ro.cull_back_faces = cull;
   std::unique_ptr<sim::DepthRenderer> renderer;
   try {
     renderer = sim::make_depth_renderer(ro);
@@ -113,10 +115,11 @@ int run_bench_camera(const BenchCameraArgs& a) {
 
   std::vector<BackendResult> results;
   if (a.backend == "egl" || a.backend == "both")
-    results.push_back(time_backend("egl", a.frames, world, k, T, a.seed, a.model_threads));
-  if (a.backend == "raycast" || a.backend == "both")
     results.push_back(
-        time_backend("raycast", std::max(5, a.frames / 20), world, k, T, a.seed, a.model_threads));
+        time_backend("egl", a.frames, world, k, T, a.seed, a.model_threads, !a.no_cull));
+  if (a.backend == "raycast" || a.backend == "both")
+    results.push_back(time_backend("raycast", std::max(5, a.frames / 20), world, k, T, a.seed,
+                                   a.model_threads, !a.no_cull));
   std::optional<double> fps;
   for (const auto& r : results)
     if (r.error.empty() && !fps) fps = r.fps;
@@ -182,6 +185,8 @@ void add_bench_camera(CLI::App* bench, Runner& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"egl", "raycast", "both"}));
   cam->add_option("--seed", a->seed, "Box-drop and noise seed")->capture_default_str();
+  cam->add_flag("--no-cull", a->no_cull,
+                "EGL: draw back faces too (for comparison; the depth is the same)");
   cam->add_flag("--json", a->json, "Print {fps, egl: {fps, ...}, raycast: {fps, ...}, ...}");
   cam->callback([&run, a] { run = [a] { return run_bench_camera(*a); }; });
 }

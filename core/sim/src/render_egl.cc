@@ -176,6 +176,11 @@ class EglRenderer final : public DepthRenderer {
     glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
+    // The projection maps image rows downwards, which mirrors the screen: faces wound
+    // counter-clockwise seen from outside arrive clockwise.
+    glFrontFace(GL_CW);
+    glCullFace(GL_BACK);
+    bool culling = false;
     glDisable(GL_CULL_FACE);
     const GLfloat zero_depth = 0.0f;
     const GLuint zero_flag[4] = {0, 0, 0, 0};
@@ -192,6 +197,14 @@ class EglRenderer final : public DepthRenderer {
       glUniformMatrix4fv(mvp_loc_, 1, GL_FALSE, mvp.data());  // Eigen: column-major
       glUniform1ui(flag_loc_, inst.no_depth_return ? 1u : 0u);
       any_flag = any_flag || inst.no_depth_return;
+      const bool cull = options_.cull_back_faces && inst.mesh->closed_outward;
+      if (cull != culling) {
+        culling = cull;
+        if (cull)
+          glEnable(GL_CULL_FACE);
+        else
+          glDisable(GL_CULL_FACE);
+      }
       glBindVertexArray(b.vao);
       glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
     }

@@ -24,13 +24,14 @@ RenderMesh box_mesh(const Eigen::Vector3f& h) {
   for (int i = 0; i < 8; ++i)
     m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
                             (i & 4) ? h.z() : -h.z());
-  // Two triangles per face (winding is irrelevant: the renderers do not cull).
-  const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+  // Two triangles per face, each face counter-clockwise seen from outside.
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : faces) {
     m.triangles.push_back({idx(f[0]), idx(f[1]), idx(f[2])});
     m.triangles.push_back({idx(f[0]), idx(f[2]), idx(f[3])});
   }
+  m.closed_outward = true;
   return m;
 }
 
@@ -62,6 +63,7 @@ RenderMesh revolve(const std::vector<std::pair<float, float>>& rings, int slices
   };
   cap(0);
   cap(rings.size() - 1);
+  m.closed_outward = true;  // the rings run bottom to top, counter-clockwise about z
   return m;
 }
 
@@ -76,6 +78,7 @@ Eigen::Isometry3d z_to_axis(int up) {
 RenderMesh along_axis(const RenderMesh& m, int up) {
   RenderMesh out;
   out.append(m, z_to_axis(up));
+  out.closed_outward = m.closed_outward;  // a rotation keeps the winding
   return out;
 }
 
@@ -118,6 +121,7 @@ RenderMesh hull_of_points(const std::vector<btVector3>& pts) {
       e = e->getNextEdgeOfFace();
     }
   }
+  m.closed_outward = true;  // btConvexHullComputer's faces run counter-clockwise outside
   return m;
 }
 
@@ -207,8 +211,12 @@ RenderMesh tessellate_shape(const btCollisionShape& shape, const TessellationOpt
     case COMPOUND_SHAPE_PROXYTYPE: {
       const auto& c = static_cast<const btCompoundShape&>(shape);
       RenderMesh m;
-      for (int i = 0; i < c.getNumChildShapes(); ++i)
-        m.append(tessellate_shape(*c.getChildShape(i), o), to_eigen(c.getChildTransform(i)));
+      m.closed_outward = true;
+      for (int i = 0; i < c.getNumChildShapes(); ++i) {
+        const RenderMesh child = tessellate_shape(*c.getChildShape(i), o);
+        m.closed_outward = m.closed_outward && child.closed_outward;
+        m.append(child, to_eigen(c.getChildTransform(i)));
+      }
       return m;
     }
     case STATIC_PLANE_PROXYTYPE: {

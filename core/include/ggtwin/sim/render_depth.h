@@ -46,6 +46,9 @@ struct DepthRendererOptions {
   std::string egl_platform = "auto";
   int egl_device = -1;
   int raycast_threads = 2;
+  // EGL: skip the back faces of closed convex meshes (RenderMesh::closed_outward), which
+  // are never the nearest surface; a third less rasterising, the same depth.
+  bool cull_back_faces = true;
 };
 
 // Throws InputError when the backend cannot start, naming what is missing (e.g. "no

@@ -25,6 +25,10 @@ class PhysicsWorld;
 struct RenderMesh {
   std::vector<Eigen::Vector3f> vertices;                // in the shape's frame, metres
   std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into vertices
+  // Every triangle is wound counter-clockwise seen from outside a closed convex piece
+  // (a union of such pieces for compounds): the renderer may cull back faces, which
+  // can never be the nearest surface. False for planes and triangle meshes.
+  bool closed_outward = false;
   [[nodiscard]] std::size_t triangle_count() const { return triangles.size(); }
   void append(const RenderMesh& other, const Eigen::Isometry3d& T_this_other);
 };
