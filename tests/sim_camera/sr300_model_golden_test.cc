@@ -76,8 +76,12 @@ TEST(Sr300Golden, OutputBitsArePinned) {
       {"ideal", Sr300Options::ideal(), 0x747922161b9ee21aull},
   };
   for (const GoldenCase& c : cases) {
-    const std::uint64_t h = fnv1a(apply_sr300_model(clean, k, c.options, 1234, 56));
-    EXPECT_EQ(h, c.hash) << c.name;
+    for (const bool avx512 : {true, false}) {  // the AVX-512 pass (where the CPU has it) too
+      Sr300Options o = c.options;
+      o.avx512 = avx512;
+      const std::uint64_t h = fnv1a(apply_sr300_model(clean, k, o, 1234, 56));
+      EXPECT_EQ(h, c.hash) << c.name << (avx512 ? " (AVX-512 allowed)" : " (baseline)");
+    }
   }
 }
 

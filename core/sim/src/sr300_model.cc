@@ -2,6 +2,7 @@
 #include "ggtwin/sim/sr300_model.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -76,21 +77,63 @@ struct PixelModel {
 // (from the pixel's index in the image) and quantisation. Every pixel is computed and
 // the invalid ones are replaced, so that the loop has no branches.
 template <bool kNoise, bool kQuantise>
-void finish_row(const float* __restrict z, const std::uint8_t* __restrict bad, int width,
-                std::size_t first_index, const PixelModel& p, float* __restrict out) {
-  const float nan = std::numeric_limits<float>::quiet_NaN();
+[[gnu::always_inline]] inline void finish_row(const float* __restrict z,
+                                              const std::uint8_t* __restrict bad, int width,
+                                              std::size_t first_index, const PixelModel& p,
+                                              float* __restrict out) {
+  // Selections as bit masks: GCC if-converts none of the float ternaries here (it saw
+  // "control flow in loop" and vectorised nothing).
+  const auto nan = std::bit_cast<std::uint32_t>(std::numeric_limits<float>::quiet_NaN());
+  const auto one = std::bit_cast<std::uint32_t>(1.0f);
   const PixelModel m = p;  // locals: the stores below cannot alias them
   for (int u = 0; u < width; ++u) {
-    const bool ok = (z[u] >= m.lo) & (z[u] <= m.hi) & (bad[u] == 0);
-    float d = ok ? z[u] : 1.0f;  // a harmless stand-in: no NaN or overflow in the int cast
+    const float zu = z[u];
+    const std::uint32_t ok =
+        0u - static_cast<std::uint32_t>((zu >= m.lo) & (zu <= m.hi) & (bad[u] == 0));
+    // Invalid pixels compute on a harmless stand-in (no NaN or overflow in the int cast).
+    float d = std::bit_cast<float>((std::bit_cast<std::uint32_t>(zu) & ok) | (one & ~ok));
     if constexpr (kNoise) {
       d += (m.s0 + m.s2 * d * d) * unit_noise(splitmix64(m.key + first_index + u));
     }
     if constexpr (kQuantise) {
       d = static_cast<float>(static_cast<std::int32_t>(d * m.inv_unit + 0.5f)) * m.unit;
     }
-    out[u] = ok ? d : nan;
+    out[u] = std::bit_cast<float>((std::bit_cast<std::uint32_t>(d) & ok) | (nan & ~ok));
   }
+}
+
+using FinishRow = void (*)(const float*, const std::uint8_t*, int, std::size_t, const PixelModel&,
+                           float*);
+
+template <bool kNoise, bool kQuantise>
+void finish_row_baseline(const float* z, const std::uint8_t* bad, int width,
+                         std::size_t first_index, const PixelModel& p, float* out) {
+  finish_row<kNoise, kQuantise>(z, bad, width, first_index, p, out);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The noise hash is 64-bit multiplies, which only AVX-512DQ has as vector instructions:
+// the same loop compiled for it where the CPU has it (integer arithmetic, and the file
+// is built without FP contraction, so the output bits are the same).
+template <bool kNoise, bool kQuantise>
+[[gnu::target("avx512f,avx512dq,avx512vl,avx512bw")]] void finish_row_avx512(
+    const float* z, const std::uint8_t* bad, int width, std::size_t first_index,
+    const PixelModel& p, float* out) {
+  finish_row<kNoise, kQuantise>(z, bad, width, first_index, p, out);
+}
+#endif
+
+template <bool kNoise, bool kQuantise>
+FinishRow pick_finish_row(bool allow_avx512) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool has_avx512 =
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+  if (allow_avx512 && has_avx512) return &finish_row_avx512<kNoise, kQuantise>;
+#else
+  (void)allow_avx512;
+#endif
+  return &finish_row_baseline<kNoise, kQuantise>;
 }
 
 }  // namespace
@@ -235,14 +278,11 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
       // 2.-3. Range, no return, noise, quantisation.
       float* dst = out.depth_m.data() + at(v, 0);
       const bool quantise = pixel.unit > 0.0f;
-      if (o.noise && quantise)
-        finish_row<true, true>(zr, bad.data(), W, at(v, 0), pixel, dst);
-      else if (o.noise)
-        finish_row<true, false>(zr, bad.data(), W, at(v, 0), pixel, dst);
-      else if (quantise)
-        finish_row<false, true>(zr, bad.data(), W, at(v, 0), pixel, dst);
-      else
-        finish_row<false, false>(zr, bad.data(), W, at(v, 0), pixel, dst);
+      const FinishRow finish = o.noise && quantise ? pick_finish_row<true, true>(o.avx512)
+                               : o.noise           ? pick_finish_row<true, false>(o.avx512)
+                               : quantise          ? pick_finish_row<false, true>(o.avx512)
+                                                   : pick_finish_row<false, false>(o.avx512);
+      finish(zr, bad.data(), W, at(v, 0), pixel, dst);
     }
   });
   return out;

@@ -46,6 +46,7 @@ struct Sr300Options {
   double drop_probability = 0.0;     // fault tests: frames lost
   double latency_s = 0.0;            // fault tests: delay before a frame is available
   int threads = 2;                   // rows split over this many threads (1: one core per camera)
+  bool avx512 = true;  // the per-pixel pass in AVX-512 where the CPU has it (the same bits)
 
   // No noise, quantisation, edge or shadow invalidation, drops or latency; the range
   // limits and no-return surfaces stay (they are what the camera measures at all).
