@@ -41,7 +41,7 @@ struct ObjectSpec {
   double rolling_friction = 0.0005;  // m; stops spheres rolling forever
   double restitution = 0.0;
   double scale = 1.0;            // uniform scale applied to every part (and mesh)
-  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing (parts may override)
+  bool no_depth_return = false;  // black/reflective: no depth there (parts may override)
   std::vector<ShapePart> parts;  // at least one
   std::string source;            // "file:line:column" of the manifest entry
 };

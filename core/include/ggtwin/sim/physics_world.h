@@ -29,7 +29,7 @@ struct SimObject {
   int id = -1;
   std::string name;  // manifest name, e.g. "mug"
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
-  bool no_depth_return = false;             // black/reflective: the depth camera sees nothing
+  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing
   // Per child of the body's compound shape, where only some parts return no depth
   // (empty when every part is as no_depth_return says).
   std::vector<bool> part_no_depth_return;
