@@ -8,6 +8,8 @@ add_library(ggtwin_sim SHARED ${GGTWIN_SIM_SOURCES})
 add_library(ggtwin::sim ALIAS ggtwin_sim)
 # The SR300 model runs over every pixel of every simulated frame: GCC 12 vectorises its
 # branch-free passes only from -O3 (at -O2 its cost model refuses loops with epilogues).
+# No FP contraction: the AVX-512 clone of its row pass could otherwise fuse multiply-adds
+# and its output bits would differ from the baseline's.
 set_source_files_properties(src/sr300_model.cc PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
 set_target_properties(ggtwin_sim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                             EXPORT_NAME sim)

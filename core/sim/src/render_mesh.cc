@@ -298,30 +298,28 @@ std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMesh
     const btCollisionShape* shape = body->getCollisionShape();
     if (!shape) continue;
     if (!include_robot_links && btMultiBodyLinkCollider::upcast(body) != nullptr) continue;
+    const Eigen::Isometry3d T_base_body = to_eigen(body->getWorldTransform());
+    auto add = [&](const btCollisionShape& s, const Eigen::Isometry3d& T_base_mesh, bool flag) {
+      RenderInstance inst;
+      inst.mesh = cache.get(s, &inst.mesh_key);
+      if (inst.mesh->triangles.empty()) return;
+      inst.T_base_mesh = T_base_mesh;
+      inst.no_depth_return = flag;
+      inst.body = body;
+      out.push_back(std::move(inst));
+    };
     const auto parts = part_no_return.find(body);
     if (parts != part_no_return.end() && shape->isCompound()) {
       // Some parts return depth and some do not: one instance per part.
       const auto& c = static_cast<const btCompoundShape&>(*shape);
-      const Eigen::Isometry3d T_base_body = to_eigen(body->getWorldTransform());
       for (int k = 0; k < c.getNumChildShapes(); ++k) {
-        RenderInstance inst;
-        inst.mesh = cache.get(*c.getChildShape(k), &inst.mesh_key);
-        if (inst.mesh->triangles.empty()) continue;
-        inst.T_base_mesh = T_base_body * to_eigen(c.getChildTransform(k));
-        inst.no_depth_return = static_cast<std::size_t>(k) < parts->second.size() &&
-                               parts->second[static_cast<std::size_t>(k)];
-        inst.body = body;
-        out.push_back(std::move(inst));
+        const auto part = static_cast<std::size_t>(k);
+        add(*c.getChildShape(k), T_base_body * to_eigen(c.getChildTransform(k)),
+            part < parts->second.size() && parts->second[part]);
       }
-      continue;
+    } else {
+      add(*shape, T_base_body, no_return.count(body) > 0);
     }
-    RenderInstance inst;
-    inst.mesh = cache.get(*shape, &inst.mesh_key);
-    if (inst.mesh->triangles.empty()) continue;
-    inst.T_base_mesh = to_eigen(body->getWorldTransform());
-    inst.no_depth_return = no_return.count(body) > 0;
-    inst.body = body;
-    out.push_back(std::move(inst));
   }
   cache.prune_unused();
   return out;

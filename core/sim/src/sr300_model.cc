@@ -235,6 +235,12 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
   pixel.unit = static_cast<float>(o.depth_unit_m);
   pixel.inv_unit = pixel.unit > 0.0f ? 1.0f / pixel.unit : 0.0f;
   const bool has_mask = clean.no_return.size() == N;
+  // Step 2-3's row pass, chosen once per frame.
+  const bool quantise = pixel.unit > 0.0f;
+  const FinishRow finish = o.noise && quantise ? pick_finish_row<true, true>(o.avx512)
+                           : o.noise           ? pick_finish_row<true, false>(o.avx512)
+                           : quantise          ? pick_finish_row<false, true>(o.avx512)
+                                               : pick_finish_row<false, false>(o.avx512);
   DepthImage out(W, H);
 
   parallel_rows([&](int r0, int r1) {
@@ -277,11 +283,6 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
       }
       // 2.-3. Range, no return, noise, quantisation.
       float* dst = out.depth_m.data() + at(v, 0);
-      const bool quantise = pixel.unit > 0.0f;
-      const FinishRow finish = o.noise && quantise ? pick_finish_row<true, true>(o.avx512)
-                               : o.noise           ? pick_finish_row<true, false>(o.avx512)
-                               : quantise          ? pick_finish_row<false, true>(o.avx512)
-                                                   : pick_finish_row<false, false>(o.avx512);
       finish(zr, bad.data(), W, at(v, 0), pixel, dst);
     }
   });
