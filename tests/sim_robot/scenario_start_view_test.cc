@@ -23,8 +23,14 @@ const ggtwin::PluginRegistry& plugins() {
   return r;
 }
 
-// The scenario's sim_arm (its own parameters) in a bare sim_world.
-std::unique_ptr<ggtwin::Rig> arm_rig_of(const ggtwin::Scenario& scenario) {
+// The scenario's sim_arm (its start pose) in a bare sim_world. The Rig refers to its
+// scenario, so both live together, never moved.
+struct ArmRig {
+  ggtwin::Scenario scenario;
+  std::unique_ptr<ggtwin::Rig> rig;
+};
+
+std::unique_ptr<ArmRig> arm_rig_of(const ggtwin::Scenario& scenario) {
   const ggtwin::RoleBinding* arm = scenario.role(ggtwin::PluginKind::arm);
   if (arm == nullptr || arm->plugin != "sim_arm") return nullptr;
   const Eigen::Vector3d start = arm->params.get_vector_opt("start_xyz_m", 3).value();
@@ -32,9 +38,10 @@ std::unique_ptr<ggtwin::Rig> arm_rig_of(const ggtwin::Scenario& scenario) {
   yaml << "protocol: {kind: smoke}\nworld: {plugin: sim_world, placement: none}\n"
        << "arm: {plugin: sim_arm, start_xyz_m: [" << start.x() << ", " << start.y() << ", "
        << start.z() << "]}\n";
-  static std::vector<ggtwin::Scenario> keep;  // the Rig refers to its scenario
-  keep.push_back(ggtwin::parse_scenario(yaml.str(), "start_view.yaml"));
-  return std::make_unique<ggtwin::Rig>(keep.back(), plugins(), 1);
+  auto out = std::make_unique<ArmRig>();
+  out->scenario = ggtwin::parse_scenario(yaml.str(), "start_view.yaml");
+  out->rig = std::make_unique<ggtwin::Rig>(out->scenario, plugins(), 1);
+  return out;
 }
 
 class ScenarioStartView : public ::testing::TestWithParam<const char*> {};
@@ -43,8 +50,9 @@ TEST_P(ScenarioStartView, WorkspaceCornersLieInsideTheDetectorCrop) {
   const auto file = std::filesystem::path(GGTWIN_TEST_SOURCE_DIR) / ".." / "apps" / "scenarios" /
                     (std::string(GetParam()) + ".yaml");
   const ggtwin::Scenario scenario = ggtwin::load_scenario(file);
-  auto rig = arm_rig_of(scenario);
-  ASSERT_NE(rig, nullptr) << file << " has no sim_arm";
+  const auto arm_rig = arm_rig_of(scenario);
+  ASSERT_NE(arm_rig, nullptr) << file << " has no sim_arm";
+  const auto& rig = arm_rig->rig;
   const auto& world = dynamic_cast<const ggtwin::sim::PhysicsWorld&>(*rig->world());
   const ggtwin::sim::Workspace& ws = world.workspace();
   const double table_z_m = world.table_top_z_m();
