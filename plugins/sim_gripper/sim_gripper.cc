@@ -1,7 +1,9 @@
 // Gripper "sim_gripper": the KG-2 fingers of the robot sim_arm spawned (found in the
 // world's RobotRegistry by `robot`; configure the arm first). Each finger is a
 // prismatic joint driven by a velocity motor whose impulse per step is force_limit * dt,
-// so a closing finger stalls on an object at the force limit; width = q1 + q2.
+// so a closing finger stalls on an object at the force limit; width = q1 + q2. While
+// closing, the drives hold what they have closed (`non_backdrivable`, as the KG-2's
+// are) and the pads carry torsional friction (`finger_spinning_friction_m`).
 // Contact and grip force come from the contact manifolds of the finger colliders
 // (the previous physics step).
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -64,6 +66,8 @@ class SimGripper final : public ggtwin::Gripper {
     const auto& jl = model.dof_joint(dof_[0]);
     const auto& jr = model.dof_joint(dof_[1]);
     const double mechanical_max = std::min(jl.upper, jr.upper) * 2.0;
+    half_max_mech_m_ = 0.5 * mechanical_max;
+    hold_m_[0] = hold_m_[1] = half_max_mech_m_;
     max_width_m_ = p.get_double("max_width_m", 0.07);  // paper: opening limited to ~70 mm
     if (!(max_width_m_ > 0.0 && max_width_m_ <= mechanical_max + 1e-12))
       p.fail("max_width_m", "must be in (0, " + std::to_string(mechanical_max) + "] m");
@@ -81,7 +85,16 @@ class SimGripper final : public ggtwin::Gripper {
     if (!(friction >= 0.0)) p.fail("finger_friction", "must not be negative");
     const double start = p.get_double("start_width_m", max_width_m_);
     if (start < 0.0 || start > max_width_m_) p.fail("start_width_m", "must be in [0, max_width_m]");
-    for (int k = 0; k < 2; ++k) robot_->set_link_friction(link_[k], friction);
+    // Soft-finger pads: a rubber patch of radius a resists twisting about the contact
+    // normal up to (2/3) mu a N; 5 mm is a ~7.5 mm patch. Without it two point contacts
+    // let a held cylinder swing about the closing axis and fall out on the lift.
+    const double spin = p.get_double("finger_spinning_friction_m", 0.005);
+    if (!(spin >= 0.0)) p.fail("finger_spinning_friction_m", "must not be negative");
+    non_backdrivable_ = p.get_bool("non_backdrivable", true);
+    for (int k = 0; k < 2; ++k) {
+      robot_->set_link_friction(link_[k], friction);
+      robot_->set_link_spinning_friction(link_[k], spin);
+    }
     Eigen::VectorXd q = robot_->positions();
     q[dof_[0]] = q[dof_[1]] = 0.5 * start;
     robot_->set_positions(q);
@@ -125,8 +138,15 @@ class SimGripper final : public ggtwin::Gripper {
     sense(dt_s);
     const Eigen::VectorXd q = robot_->positions();
     const double half_max = 0.5 * max_width_m_, half_rate = 0.5 * max_rate_mps_;
+    // The KG-2's finger drives cannot be back-driven: while closing, neither finger
+    // gives back opening it has made. Two force-limited motors alone leave the pair
+    // free to slide together, and a squeezed die walks out of the grip on the lift.
+    const bool ratchet =
+        non_backdrivable_ && !velocity_mode_ && 0.5 * target_m_ < std::max(q[dof_[0]], q[dof_[1]]);
     for (int k = 0; k < 2; ++k) {
       const double qk = q[dof_[k]];
+      hold_m_[k] = ratchet ? std::min(hold_m_[k], qk) : half_max_mech_m_;
+      robot_->set_upper_limit(dof_[k], hold_m_[k]);
       double v = velocity_mode_ ? 0.5 * rate_mps_ : gain_per_s_ * (0.5 * target_m_ - qk);
       v = std::clamp(v, -half_rate, half_rate);
       if (qk >= half_max && v > 0.0) v = std::min(v, (half_max - qk) / dt_s);  // soft max opening
@@ -180,6 +200,8 @@ class SimGripper final : public ggtwin::Gripper {
   bool velocity_mode_ = false;
   bool contact_[2] = {false, false};
   double force_[2] = {0.0, 0.0};
+  double half_max_mech_m_ = 0.0425, hold_m_[2] = {0.0425, 0.0425};
+  bool non_backdrivable_ = true;
   int participant_ = 0;
 };
 

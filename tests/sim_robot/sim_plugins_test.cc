@@ -15,71 +15,14 @@
 #include "ggtwin/scenario.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/robot_registry.h"
+#include "sim_rig.h"
 
 namespace {
 
-using ggtwin::sim::PhysicsWorld;
-
-const ggtwin::PluginRegistry& plugins() {
-  static const ggtwin::PluginRegistry r = ggtwin::PluginRegistry::discover();
-  return r;
-}
-
-ggtwin::sim::ObjectSpec box(const Eigen::Vector3d& size_m, double mass_kg) {
-  ggtwin::sim::ObjectSpec o;
-  o.name = "test_box";
-  o.mass_kg = mass_kg;
-  o.friction = 0.9;
-  ggtwin::sim::ShapePart p;
-  p.kind = ggtwin::sim::ShapePart::Kind::box;
-  p.size_m = size_m;
-  o.parts.push_back(p);
-  return o;
-}
-
-// A sim_world (no objects) with sim_arm and sim_gripper; the tool starts top-down at
-// `start` (world frame), fingers open 70 mm.
-class SimRig {
- public:
-  explicit SimRig(const Eigen::Vector3d& start, const std::string& extra_arm = "")
-      : scenario_(ggtwin::parse_scenario("protocol: {kind: smoke}\n"
-                                         "world: {plugin: sim_world, placement: none}\n"
-                                         "arm: {plugin: sim_arm, start_xyz_m: [" +
-                                             std::to_string(start.x()) + ", " +
-                                             std::to_string(start.y()) + ", " +
-                                             std::to_string(start.z()) + "]" + extra_arm +
-                                             "}\n"
-                                             "gripper: sim_gripper\n",
-                                         "sim_rig.yaml")),
-        rig_(std::make_unique<ggtwin::Rig>(scenario_, plugins(), 1)) {}
-  ggtwin::Rig& rig() { return *rig_; }
-  PhysicsWorld& world() { return *dynamic_cast<PhysicsWorld*>(rig_->world()); }
-  void run(double seconds) {
-    const int n = static_cast<int>(std::lround(seconds / world().step_s()));
-    for (int i = 0; i < n; ++i) world().step();
-  }
-  // Moves the tool straight at `speed` to height z (world frame); returns the final z.
-  double move_to_z(double z, double speed) {
-    auto& arm = rig_->arm();
-    for (int i = 0; i < 5000; ++i) {
-      const double dz = z - arm.T_base_tool().translation().z();
-      if (std::abs(dz) < 5e-4) break;
-      ggtwin::Twist v = ggtwin::Twist::zero();
-      v.linear_mps.z() = std::clamp(4.0 * dz, -speed, speed);
-      arm.command_twist(v);
-      world().step();
-    }
-    arm.stop();
-    return arm.T_base_tool().translation().z();
-  }
-  ggtwin::sim::FingerBodies fingers() {
-    return ggtwin::sim::finger_bodies(*ggtwin::sim::RobotRegistry::find(world(), "mico"));
-  }
-
- private:
-  ggtwin::Scenario scenario_;
-  std::unique_ptr<ggtwin::Rig> rig_;
-};
+using ggtwin::test::box;
+using ggtwin::test::plugins;
+using ggtwin::test::scripted_grasp;
+using ggtwin::test::SimRig;
 
 TEST(SimArm, TracksACartesianTwistAndCarriesTheWristCamera) {
   SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20));
@@ -164,18 +107,6 @@ TEST(SimGripper, StopsOnAnObjectWithContactAndGripForce) {
   EXPECT_NEAR(st.width_m, 0.04, 0.003);
   EXPECT_GT(st.grip_force_n, 5.0);
   EXPECT_LT(st.grip_force_n, 25.0);
-}
-
-// Scripted top-down grasp: descend, close, lift 10 cm, hold; the world's lift test.
-ggtwin::sim::LiftOutcome scripted_grasp(SimRig& s, double grasp_tool_z) {
-  s.move_to_z(grasp_tool_z, 0.05);
-  auto& g = s.rig().gripper();
-  g.command_width(0.0, 20.0);
-  s.run(0.8);
-  s.world().begin_lift_test(s.fingers());
-  s.move_to_z(grasp_tool_z + 0.10, 0.05);
-  s.run(0.5);
-  return s.world().end_lift_test(s.fingers());
 }
 
 TEST(SimGrasp, TopDownGraspLiftsABox) {

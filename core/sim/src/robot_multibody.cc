@@ -249,6 +249,13 @@ void RobotMultiBody::set_motor(int dof, double velocity, double max_effort, doub
   m.setMaxAppliedImpulse(static_cast<btScalar>(max_effort * dt_s));
 }
 
+void RobotMultiBody::set_upper_limit(int dof, double upper) {
+  auto& limit = limits_.at(static_cast<std::size_t>(dof));
+  if (!limit) throw InputError("robot '" + model_.name() + "': joint without position limits");
+  const RobotJoint& j = model_.dof_joint(dof);
+  limit->setUpperBound(static_cast<btScalar>(std::clamp(upper, j.lower, j.upper)));
+}
+
 Eigen::VectorXd RobotMultiBody::gravity_torques(const Eigen::VectorXd& q) const {
   const btVector3 g = world_.getGravity();
   const Eigen::Vector3d g_root =
@@ -288,6 +295,11 @@ const btCollisionObject* RobotMultiBody::collider(int link) const {
 
 void RobotMultiBody::set_link_friction(int link, double friction) {
   if (auto* c = colliders_[link_body_[link]].get()) c->setFriction(static_cast<btScalar>(friction));
+}
+
+void RobotMultiBody::set_link_spinning_friction(int link, double spinning_friction_m) {
+  if (auto* c = colliders_[link_body_[link]].get())
+    c->setSpinningFriction(static_cast<btScalar>(spinning_friction_m));
 }
 
 }  // namespace ggtwin::sim

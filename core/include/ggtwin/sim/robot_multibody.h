@@ -54,6 +54,9 @@ class RobotMultiBody {
   // Velocity target for `dof`, reached with at most `max_effort` (N or Nm) each step of
   // `dt_s` (the motor's impulse limit is max_effort * dt_s).
   void set_motor(int dof, double velocity, double max_effort, double dt_s);
+  // Moves `dof`'s upper position limit, clamped to the joint's own range; a finger
+  // drive that cannot be back-driven holds its opening this way.
+  void set_upper_limit(int dof, double upper);
   // Adds, for the next physics step only, the joint torques/forces that hold every
   // link's weight at the current joint positions (the world's gravity).
   void compensate_gravity();
@@ -76,6 +79,9 @@ class RobotMultiBody {
 
   // Sets the friction of the colliders carrying `link`.
   void set_link_friction(int link, double friction);
+  // Torsional friction about the contact normal (m; Bullet combines a pair's as
+  // a_spin * b_friction + b_spin * a_friction): what a pad of finite area resists.
+  void set_link_spinning_friction(int link, double spinning_friction_m);
 
  private:
   struct Body;

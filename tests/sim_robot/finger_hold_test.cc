@@ -1,0 +1,77 @@
+// The arm's KG-2 fingers hold household items in good top-down grasps through a 10 cm
+// lift: the marker (a cylinder on its side) closed across it anywhere near its centre
+// of mass, the golf ball, the toothbrush. Without pad torsional friction and
+// non-back-drivable drives the marker drops out in most of the same grasps.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "ggtwin/sim/object_manifest.h"
+#include "sim_rig.h"
+
+namespace {
+
+using ggtwin::test::scripted_grasp;
+using ggtwin::test::SimRig;
+
+ggtwin::sim::ObjectSpec household(const std::string& name) {
+  const auto set =
+      ggtwin::sim::load_object_manifest(ggtwin::sim::default_objects_dir() / "household.yaml");
+  for (const auto& o : set.objects)
+    if (o.name == name) return o;
+  throw std::runtime_error("no household object " + name);
+}
+
+struct HoldCase {
+  std::string object;
+  double offset_m;  // along the object's x axis from the centre of mass
+  double tool_z_m;  // where the fingers close (tool origin, world)
+};
+
+// The object lies with its x axis along world y, settles, and the tool, closing along
+// world x, grasps it `offset_m` along that axis from the centre of mass.
+ggtwin::sim::LiftOutcome grasp(const HoldCase& c, const std::string& gripper = "sim_gripper") {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.15), "", gripper);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.45, -c.offset_m, 0.03);
+  s.world().add_object(household(c.object), T);
+  s.run(1.0);
+  return scripted_grasp(s, c.tool_z_m);
+}
+
+// Closed across the marker at nine places along its axis, 10 mm apart around the centre
+// of mass (the pads are 22 mm wide; the body spans -74..+46 mm of it).
+int marker_holds(const std::string& gripper) {
+  int held = 0;
+  for (int i = -4; i <= 4; ++i) held += grasp({"marker", 0.01 * i, 0.0095}, gripper).success;
+  return held;
+}
+
+TEST(FingerHold, HoldsTheMarkerAlongMostOfItsLength) {
+  const int held = marker_holds("sim_gripper");
+  std::printf("marker held in %d of 9 grasps\n", held);
+  EXPECT_GE(held, 7);
+}
+
+// Two point contacts and free-sliding finger motors: the marker swings about the
+// closing axis on the lift and drops out in most of the same grasps.
+TEST(FingerHoldWithoutPadModel, DropsTheMarkerInMostGrasps) {
+  const int held = marker_holds(
+      "{plugin: sim_gripper, finger_spinning_friction_m: 0.0, non_backdrivable: false}");
+  std::printf("marker held in %d of 9 grasps without the pad model\n", held);
+  EXPECT_LE(held, 4);
+}
+
+TEST(FingerHold, HoldsTheGolfBallAndTheToothbrush) {
+  for (const char* name : {"golf_ball", "toothbrush"}) {
+    const auto out = grasp({name, 0.0, 0.008});
+    EXPECT_TRUE(out.success) << name << ": " << out.reason;
+    EXPECT_TRUE(out.touches_left && out.touches_right) << name;
+    EXPECT_GT(out.lift_m, 0.08) << name;
+  }
+}
+
+}  // namespace
