@@ -4,8 +4,9 @@
 // toward the predicted width by velocity control. Near the camera's minimum range
 // (`freeze_depth_m` from the surface, a margin above the SR300's 150 mm: closer, the
 // object's pixels turn invalid and the detector would see an inpainted guess) the
-// target stops updating and frames are no longer wanted; the descent stops at the goal height or on contact; then close, lift
-// back to the start height. Gains and limits default to the reference controller's.
+// target stops updating and frames are no longer wanted; the descent stops at the goal height or on
+// contact; then close, lift back to the start height. Gains and limits default to the reference
+// controller's.
 #include <algorithm>
 #include <cmath>
 
@@ -50,6 +51,7 @@ class ClosedLoopController final : public ggtwin::Controller {
     candidates_ = static_cast<int>(p.get_int("candidates", 3));
     average_over_ = static_cast<int>(p.get_int("average_over", 3));
     freeze_depth_m_ = p.get_double("freeze_depth_m", 0.19);
+    width_freeze_depth_m_ = p.get_double("width_freeze_depth_m", 0.25);
     min_quality_ = p.get_double("min_quality", 0.2);
     grasp_depth_m_ = p.get_double("grasp_depth_m", 0.02);
     min_tool_z_m_ = p.get_double("min_tool_z_m", 0.006);
@@ -66,6 +68,7 @@ class ClosedLoopController final : public ggtwin::Controller {
     if (candidates_ < 1) p.fail("candidates", "must be >= 1");
     if (average_over_ < 1) p.fail("average_over", "must be >= 1");
     if (!(freeze_depth_m_ > 0.0)) p.fail("freeze_depth_m", "must be positive");
+    if (!(width_freeze_depth_m_ >= 0.0)) p.fail("width_freeze_depth_m", "must not be negative");
     tracker_ = closed_loop::TargetTracker(candidates_, average_over_, min_quality_);
   }
 
@@ -73,6 +76,7 @@ class ClosedLoopController final : public ggtwin::Controller {
     phase_ = Phase::wait_for_grasp;
     tracker_.reset();
     have_start_ = false;
+    have_width_ = false;
     gave_up_.clear();
   }
 
@@ -86,6 +90,13 @@ class ClosedLoopController final : public ggtwin::Controller {
     if (tracking && obs.detection != nullptr) {
       if (auto t = tracker_.update(*obs.detection, obs.frame)) {
         target_ = *t;
+        // The opening comes from frames taken far enough away; closer, the object fills
+        // the view and the predicted pixel width no longer scales with it (the
+        // reference controller keeps the width from beyond 250 mm for the same reason).
+        if (!have_width_ || !(target_.depth_m <= width_freeze_depth_m_)) {
+          finger_width_m_ = target_.width_m;
+          have_width_ = true;
+        }
         goal_ = ggtwin::grasp_goal_position(target_.surface_m, grasp_depth_m_, min_tool_z_m_);
         if (phase_ == Phase::wait_for_grasp) phase_ = Phase::servo;
         // The camera sees nothing closer than its minimum range: keep the last target.
@@ -176,7 +187,7 @@ class ClosedLoopController final : public ggtwin::Controller {
         std::clamp(yaw_gain_ * ggtwin::grasp_yaw_error(obs.T_base_tool, target_.angle_rad),
                    -max_yaw_radps_, max_yaw_radps_);
     const double want_m =
-        std::clamp(target_.width_m + width_margin_m_, 0.0, obs.gripper.max_width_m);
+        std::clamp(finger_width_m_ + width_margin_m_, 0.0, obs.gripper.max_width_m);
     cmd.gripper = ggtwin::GripperCommandKind::velocity;
     cmd.gripper_value = std::clamp(finger_gain_ * (want_m - obs.gripper.width_m), -max_finger_mps_,
                                    max_finger_mps_);
@@ -187,7 +198,8 @@ class ClosedLoopController final : public ggtwin::Controller {
   double descent_bias_mps_ = 0.04, yaw_gain_ = 2.5, max_yaw_radps_ = 1.5;
   int candidates_ = 3, average_over_ = 3;
   double min_quality_ = 0.2;
-  double freeze_depth_m_ = 0.19, grasp_depth_m_ = 0.02, min_tool_z_m_ = 0.006;
+  double freeze_depth_m_ = 0.19, width_freeze_depth_m_ = 0.25, grasp_depth_m_ = 0.02,
+         min_tool_z_m_ = 0.006;
   double width_margin_m_ = 0.02, finger_gain_ = 5.0, max_finger_mps_ = 0.1;
   double close_force_n_ = 20.0, close_time_s_ = 0.8, max_wait_s_ = 2.0, max_approach_s_ = 12.0;
   double tolerance_m_ = 0.003;
@@ -195,7 +207,8 @@ class ClosedLoopController final : public ggtwin::Controller {
   closed_loop::TrackedGrasp target_;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   Phase phase_ = Phase::wait_for_grasp;
-  bool have_start_ = false;
+  bool have_start_ = false, have_width_ = false;
+  double finger_width_m_ = 0.0;
   double start_height_m_ = 0.0, start_time_s_ = 0.0, close_started_s_ = 0.0;
   std::string gave_up_;
 };
