@@ -52,6 +52,7 @@ CycleReport ControlLoop::cycle() {
   obs.T_base_tool = arm.T_base_tool();
   obs.T_base_tool.translation() += believed_minus_real_m_;
   obs.gripper = rig_.gripper().state();
+  obs.tool_force_n = arm.tool_force_n();
   obs.frame = r.frame ? &*r.frame : nullptr;
   obs.detection = r.detection ? &*r.detection : nullptr;
   r.command = rig_.controller().update(obs);

@@ -17,6 +17,11 @@ Eigen::Vector3d grasp_goal_position(const Eigen::Vector3d& surface_m, double dep
   return goal;
 }
 
+bool contact_stops_descent(const Observation& obs, double stop_force_n) {
+  if (obs.tool_force_n) return obs.tool_force_n->z() >= stop_force_n;
+  return obs.gripper.in_contact;
+}
+
 Eigen::Vector3d clip_per_axis(const Eigen::Vector3d& v, const Eigen::Vector3d& limit) {
   return v.cwiseMax(-limit).cwiseMin(limit);
 }

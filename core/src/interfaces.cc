@@ -19,6 +19,7 @@ void Plugin::cleanup() {}
 DepthCamera::~DepthCamera() = default;
 void DepthCamera::set_mount_pose(const Eigen::Isometry3d& /*T_base_camera*/) {}
 Arm::~Arm() = default;
+std::optional<Eigen::Vector3d> Arm::tool_force_n() const { return std::nullopt; }
 Gripper::~Gripper() = default;
 GraspDetector::~GraspDetector() = default;
 Controller::~Controller() = default;

@@ -59,6 +59,7 @@ class ClosedLoopController final : public ggtwin::Controller {
     finger_gain_ = p.get_double("finger_gain_per_s", 5.0);
     max_finger_mps_ = p.get_double("max_finger_mps", 0.1);
     close_force_n_ = p.get_double("close_force_n", 20.0);
+    stop_force_n_ = p.get_double("stop_force_n", 5.0);
     close_time_s_ = p.get_double("close_time_s", 0.8);
     max_wait_s_ = p.get_double("max_wait_s", 2.0);
     max_approach_s_ = p.get_double("max_approach_s", 12.0);
@@ -68,6 +69,7 @@ class ClosedLoopController final : public ggtwin::Controller {
     if (candidates_ < 1) p.fail("candidates", "must be >= 1");
     if (average_over_ < 1) p.fail("average_over", "must be >= 1");
     if (!(freeze_depth_m_ > 0.0)) p.fail("freeze_depth_m", "must be positive");
+    if (!(stop_force_n_ > 0.0)) p.fail("stop_force_n", "must be positive");
     if (!(width_freeze_depth_m_ >= 0.0)) p.fail("width_freeze_depth_m", "must not be negative");
     tracker_ = closed_loop::TargetTracker(candidates_, average_over_, min_quality_);
   }
@@ -113,7 +115,8 @@ class ClosedLoopController final : public ggtwin::Controller {
       case Phase::servo:
       case Phase::final_descent:
         cmd = servo(obs);
-        if (p.z() <= goal_.z() + tolerance_m_ || obs.gripper.in_contact) {
+        if (p.z() <= goal_.z() + tolerance_m_ ||
+            ggtwin::contact_stops_descent(obs, stop_force_n_)) {
           phase_ = Phase::close;
           close_started_s_ = obs.time_s;
           cmd = ggtwin::ControlCommand{};
@@ -202,6 +205,7 @@ class ClosedLoopController final : public ggtwin::Controller {
          min_tool_z_m_ = 0.006;
   double width_margin_m_ = 0.02, finger_gain_ = 5.0, max_finger_mps_ = 0.1;
   double close_force_n_ = 20.0, close_time_s_ = 0.8, max_wait_s_ = 2.0, max_approach_s_ = 12.0;
+  double stop_force_n_ = 5.0;
   double tolerance_m_ = 0.003;
   closed_loop::TargetTracker tracker_{3, 3};
   closed_loop::TrackedGrasp target_;

@@ -61,12 +61,14 @@ class OpenLoopController final : public ggtwin::Controller {
     max_yaw_radps_ = p.get_double("max_yaw_radps", 1.5);
     tolerance_m_ = p.get_double("tolerance_m", 0.003);
     close_force_n_ = p.get_double("close_force_n", 20.0);
+    stop_force_n_ = p.get_double("stop_force_n", 2.0);
     close_time_s_ = p.get_double("close_time_s", 0.8);
     max_wait_s_ = p.get_double("max_wait_s", 2.0);
     max_approach_s_ = p.get_double("max_approach_s", 12.0);
     if (!(gain_ > 0.0)) p.fail("gain", "must be positive");
     if (!(tolerance_m_ > 0.0)) p.fail("tolerance_m", "must be positive");
     if (grasp_depth_m_ < 0.0) p.fail("grasp_depth_m", "must be >= 0");
+    if (!(stop_force_n_ > 0.0)) p.fail("stop_force_n", "must be positive");
   }
 
   void begin_attempt(std::uint64_t /*seed*/) override {
@@ -106,7 +108,8 @@ class OpenLoopController final : public ggtwin::Controller {
       case Phase::descend:
         cmd = servo(obs, goal_);
         open_to_target(cmd, obs);
-        if ((goal_ - p).norm() < tolerance_m_ || obs.gripper.in_contact) {
+        if ((goal_ - p).norm() < tolerance_m_ ||
+            ggtwin::contact_stops_descent(obs, stop_force_n_)) {
           phase_ = Phase::close;
           close_started_s_ = obs.time_s;
         }
@@ -174,7 +177,7 @@ class OpenLoopController final : public ggtwin::Controller {
 
   double pregrasp_height_m_ = 0.17, grasp_depth_m_ = 0.02, min_tool_z_m_ = 0.006;
   double width_margin_m_ = 0.02, gain_ = 2.5, max_linear_mps_ = 0.15, max_yaw_radps_ = 1.5;
-  double tolerance_m_ = 0.003, close_force_n_ = 20.0, close_time_s_ = 0.8;
+  double tolerance_m_ = 0.003, close_force_n_ = 20.0, close_time_s_ = 0.8, stop_force_n_ = 2.0;
   double max_wait_s_ = 2.0, max_approach_s_ = 12.0;
   Phase phase_ = Phase::wait_for_grasp;
   ggtwin::WorldGrasp target_;

@@ -10,13 +10,20 @@
 // robot base at table height, no higher than ~0.35 m), so the robot base defaults to
 // (0.15, 0, 0): the world's default workspace centre (0.45, 0) is then 0.30 m in front
 // of it, where the arm is well conditioned. Start pose default: (0.45, 0, 0.30).
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
@@ -119,8 +126,10 @@ class SimArm final : public ggtwin::Arm {
     world_ = world;
     robot_->set_positions(q);
     controller_ = std::make_unique<ggtwin::sim::ArmVelocityController>(*robot_, tool_, limits);
+    collect_hand_colliders();
     participant_ = world_->add_participant("sim_arm", [this](double dt) {
       std::lock_guard lock(mutex_);
+      sense_tool_force(dt);
       controller_->step(dt);
     });
   }
@@ -143,8 +152,60 @@ class SimArm final : public ggtwin::Arm {
     std::lock_guard lock(mutex_);
     if (controller_) controller_->stop();
   }
+  // From the contacts of the previous physics step, as the real arm estimates it.
+  [[nodiscard]] std::optional<Eigen::Vector3d> tool_force_n() const override {
+    std::lock_guard lock(mutex_);
+    return tool_force_n_;
+  }
 
  private:
+  // The colliders of the tool link and every link beyond it (fingers, camera).
+  void collect_hand_colliders() {
+    const auto& links = robot_->model().links();
+    const auto& joints = robot_->model().joints();
+    std::vector<bool> distal(links.size(), false);
+    distal[static_cast<std::size_t>(tool_)] = true;
+    for (std::size_t l = 0; l < links.size(); ++l) {  // parents come first
+      const int j = links[l].parent_joint;
+      if (j >= 0 &&
+          distal[static_cast<std::size_t>(joints[static_cast<std::size_t>(j)].parent_link)])
+        distal[l] = true;
+    }
+    hand_.clear();
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      const btCollisionObject* c = distal[l] ? robot_->collider(static_cast<int>(l)) : nullptr;
+      if (c != nullptr && std::find(hand_.begin(), hand_.end(), c) == hand_.end())
+        hand_.push_back(c);
+    }
+  }
+  void sense_tool_force(double dt_s) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    btDispatcher& d = *world_->dynamics().getDispatcher();
+    const btMultiBody* self = &robot_->multibody();
+    auto hand = [this](const btCollisionObject* o) {
+      return std::find(hand_.begin(), hand_.end(), o) != hand_.end();
+    };
+    auto robot = [self](const btCollisionObject* o) {
+      const auto* c = btMultiBodyLinkCollider::upcast(o);
+      return c != nullptr && c->m_multiBody == self;
+    };
+    for (int m = 0; m < d.getNumManifolds(); ++m) {
+      const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+      const bool a = hand(pm->getBody0()), b = hand(pm->getBody1());
+      if (a == b || robot(a ? pm->getBody1() : pm->getBody0())) continue;
+      for (int c = 0; c < pm->getNumContacts(); ++c) {
+        const btManifoldPoint& pt = pm->getContactPoint(c);
+        // Impulses act on body A along the normal (B to A) and friction directions.
+        const btVector3 j = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
+                            pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                            pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+        const Eigen::Vector3d on_a(j.x(), j.y(), j.z());
+        f += (a ? on_a : -on_a) / dt_s;
+      }
+    }
+    tool_force_n_ = f;
+  }
+
   void release() {
     if (world_ == nullptr) return;
     world_->remove_participant(participant_);
@@ -161,6 +222,8 @@ class SimArm final : public ggtwin::Arm {
   std::unique_ptr<ggtwin::sim::ArmVelocityController> controller_;
   int tool_ = 0, camera_ = 0;
   int participant_ = 0;
+  std::vector<const btCollisionObject*> hand_;
+  Eigen::Vector3d tool_force_n_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace

@@ -63,6 +63,34 @@ TEST(SimArm, SpeedIsClippedToTheLimit) {
   EXPECT_LT(moved.head<2>().norm(), 0.005);
 }
 
+// The tool wrench: nothing in free air; pressing the fingertips onto a box on the table
+// pushes the tool up by about the force it takes, and lifting clear ends it.
+TEST(SimArm, FeelsObjectsPushingTheToolBack) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.06));
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.45, 0.0, 0.02);
+  s.world().add_object(box(Eigen::Vector3d(0.04, 0.04, 0.04), 0.1), T);
+  s.rig().gripper().command_width(0.02, 20.0);  // fingertips over the box's top face
+  s.run(0.5);
+  auto& arm = s.rig().arm();
+  ASSERT_TRUE(arm.tool_force_n().has_value());
+  EXPECT_LT(arm.tool_force_n()->norm(), 0.05);
+  ggtwin::Twist down = ggtwin::Twist::zero();
+  down.linear_mps.z() = -0.02;
+  double peak_z = 0.0;
+  for (int i = 0; i < 240 && peak_z < 2.0; ++i) {  // until it pushes back with 2 N
+    arm.command_twist(down);
+    s.world().step();
+    peak_z = std::max(peak_z, arm.tool_force_n()->z());
+  }
+  EXPECT_GE(peak_z, 2.0);
+  EXPECT_GT(arm.T_base_tool().translation().z(), 0.035);  // stopped on the box (top 0.04)
+  arm.stop();
+  s.move_to_z(0.10, 0.05);
+  s.run(0.2);
+  EXPECT_LT(arm.tool_force_n()->norm(), 0.05);
+}
+
 TEST(SimArm, RefusesAWorldWithoutPhysicsNamingTheRole) {
   const ggtwin::Scenario sc = ggtwin::parse_scenario(
       "protocol: {kind: smoke}\nworld: kinematic_world\narm: sim_arm\n", "no_physics.yaml");

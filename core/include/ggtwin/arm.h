@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "ggtwin/plugin.h"
 #include "ggtwin/twist.h"
@@ -19,6 +20,10 @@ class Arm : public Plugin {
   virtual void command_twist(const Twist& v_base_tool) = 0;
   // Zero velocity now.
   virtual void stop() = 0;
+  // Force the surroundings exert on the end effector (wrist, palm, fingers, camera), in
+  // the base frame, as the Mico's driver estimates it (its tool_wrench); nothing where
+  // the arm does not measure it.
+  [[nodiscard]] virtual std::optional<Eigen::Vector3d> tool_force_n() const;
 };
 
 }  // namespace ggtwin

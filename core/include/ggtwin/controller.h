@@ -16,6 +16,7 @@ struct Observation {
   double time_s = 0.0;
   Eigen::Isometry3d T_base_tool = Eigen::Isometry3d::Identity();
   GripperState gripper;
+  std::optional<Eigen::Vector3d> tool_force_n;  // Arm::tool_force_n(), where measured
   // Set on cycles where a new frame was detected.
   const DepthFrame* frame = nullptr;
   const Detection* detection = nullptr;
