@@ -22,7 +22,8 @@ camera:
   info_topic: /camera/depth/camera_info
 arm:
   plugin: ros_arm
-  robot: m1n6s200              # topics /m1n6s200_driver/in/cartesian_velocity, out/tool_pose
+  robot: m1n6s200              # topics /m1n6s200_driver/in/cartesian_velocity, out/tool_pose,
+                               # out/tool_wrench (the tool force; finger contact without it)
   armed: false                 # set true to let the arm move
   max_linear_mps: 0.10
 gripper:

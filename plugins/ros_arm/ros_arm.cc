@@ -4,7 +4,11 @@
 // geometry_msgs/PoseStamped from /<robot>_driver/out/tool_pose. A driver that stops
 // publishing is detected on the next cycle: zero is sent and the run ends with the
 // reason. Motion is refused until the scenario arms the plugin (`armed: true`).
+// tool_force_n comes from geometry_msgs/WrenchStamped on out/tool_wrench (the driver's
+// Cartesian force estimate, base frame). A driver that never publishes it (no force
+// estimation) leaves it nullopt, and the controllers fall back to finger contact.
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -35,6 +39,8 @@ class RosArm final : public ggtwin::Arm {
         "velocity_topic", ggtwin::ros_bridge::driver_topic(robot, "in/cartesian_velocity"));
     pose_topic_ =
         p.get_string("pose_topic", ggtwin::ros_bridge::driver_topic(robot, "out/tool_pose"));
+    wrench_topic_ =
+        p.get_string("wrench_topic", ggtwin::ros_bridge::driver_topic(robot, "out/tool_wrench"));
     rate_hz_ = p.get_double("command_rate_hz", 100.0);
     const double command_timeout_s = p.get_double("command_timeout_s", 0.05);
     pose_timeout_s_ = p.get_double("pose_timeout_s", 0.5);
@@ -62,6 +68,7 @@ class RosArm final : public ggtwin::Arm {
     node_ = std::make_unique<PluginNode>("ros_arm");
     pub_ = node_->handle().advertise<kinova_msgs::PoseVelocity>(velocity_topic_, 1);
     sub_ = node_->handle().subscribe(pose_topic_, 1, &RosArm::on_pose, this);
+    wrench_sub_ = node_->handle().subscribe(wrench_topic_, 1, &RosArm::on_wrench, this);
     node_->start_spinning();
     std::unique_lock lock(mutex_);
     if (!cv_.wait_for(lock, std::chrono::duration<double>(startup_timeout_s),
@@ -82,6 +89,7 @@ class RosArm final : public ggtwin::Arm {
   void cleanup() override {
     thread_.stop();
     sub_.shutdown();
+    wrench_sub_.shutdown();
     pub_.shutdown();
     node_.reset();
   }
@@ -102,6 +110,16 @@ class RosArm final : public ggtwin::Arm {
   }
   [[nodiscard]] Eigen::Isometry3d T_base_camera() const override {
     return T_base_tool() * T_tool_camera_;
+  }
+  // Nothing until a first wrench arrives, or once it is older than pose_timeout_s (a
+  // stale force must not stop or excuse a descent; a dead driver ends the run through
+  // T_base_tool).
+  [[nodiscard]] std::optional<Eigen::Vector3d> tool_force_n() const override {
+    std::lock_guard lock(mutex_);
+    if (!force_n_) return std::nullopt;
+    const double age_s = std::chrono::duration<double>(Clock::now() - force_stamp_).count();
+    if (age_s > pose_timeout_s_) return std::nullopt;
+    return force_n_;
   }
   void command_twist(const ggtwin::Twist& v) override {
     if (!armed_ || !v.linear_mps.allFinite() || !v.angular_radps.allFinite()) {
@@ -140,8 +158,16 @@ class RosArm final : public ggtwin::Arm {
     pose_stamp_ = Clock::now();
     cv_.notify_all();
   }
+  void on_wrench(const geometry_msgs::WrenchStampedConstPtr& msg) {
+    // The driver reports what the arm exerts on its surroundings (the reference
+    // controllers read force.z < 0 as pushing into the table): ours is the reaction.
+    const auto& f = msg->wrench.force;
+    std::lock_guard lock(mutex_);
+    force_n_ = -Eigen::Vector3d(f.x, f.y, f.z);
+    force_stamp_ = Clock::now();
+  }
 
-  std::string velocity_topic_, pose_topic_;
+  std::string velocity_topic_, pose_topic_, wrench_topic_;
   double rate_hz_ = 100.0;
   double pose_timeout_s_ = 0.5;
   bool armed_ = false;
@@ -150,16 +176,20 @@ class RosArm final : public ggtwin::Arm {
   Eigen::Isometry3d T_tool_camera_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<PluginNode> node_;
   ros::Publisher pub_;
-  ros::Subscriber sub_;
+  ros::Subscriber sub_, wrench_sub_;
   mutable ggtwin::hw::FreshCommand<ggtwin::Twist> twist_{ggtwin::Twist::zero(), 0.05};
   ggtwin::hw::PeriodicThread thread_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::optional<Eigen::Isometry3d> pose_;
   Clock::time_point pose_stamp_{};
+  std::optional<Eigen::Vector3d> force_n_;
+  Clock::time_point force_stamp_{};
 };
 
 }  // namespace
 
-GGTWIN_REGISTER_PLUGIN(RosArm, "ros_arm", "arm",
-                       "Kinova arm via kinova-ros: PoseVelocity at 100 Hz with watchdog, tool_pose")
+GGTWIN_REGISTER_PLUGIN(
+    RosArm, "ros_arm", "arm",
+    "Kinova arm via kinova-ros: PoseVelocity at 100 Hz with watchdog, tool_pose, "
+    "tool_wrench")

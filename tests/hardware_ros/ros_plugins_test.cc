@@ -1,7 +1,9 @@
 // The ROS bridge plugins in this process against the stand-in nodes.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include "ggtwin/arm.h"
 #include "ggtwin/depth_camera.h"
@@ -45,11 +47,13 @@ TEST(KinovaMsgs, Md5SumsAreTheOnesRosComputesFromTheDefinitions) {
   EXPECT_STREQ(DataType<kinova_msgs::PoseVelocity>::value(), "kinova_msgs/PoseVelocity");
 }
 
-std::unique_ptr<Child> start_driver(const std::string& name, const std::filesystem::path& log) {
-  return std::make_unique<Child>(
-      std::vector<std::string>{test::ros_node("stand_in_kinova_driver").string(),
-                               "log=" + log.string(), "__name:=driver_" + name},
-      log.string() + ".out");
+// `args`: more key=value arguments of the stand-in (see stand_in_kinova_driver.cc).
+std::unique_ptr<Child> start_driver(const std::string& name, const std::filesystem::path& log,
+                                    const std::vector<std::string>& args = {}) {
+  std::vector<std::string> argv{test::ros_node("stand_in_kinova_driver").string(),
+                                "log=" + log.string(), "__name:=driver_" + name};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return std::make_unique<Child>(argv, log.string() + ".out");
 }
 
 std::unique_ptr<Child> start_camera(const std::string& name, const std::filesystem::path& dir) {
@@ -175,6 +179,51 @@ TEST(RosArm, SendsOnlyZeroUntilArmed) {
       },
       60.0));
   for (const auto& t : test::read_twist_log(log)) EXPECT_TRUE(t.zero());
+}
+
+TEST(RosArm, ReadsTheToolWrenchAsTheForceOnTheTool) {
+  const auto dir = test::scratch_dir("ros_arm_wrench");
+  // The tool starts 1 cm above the stand-in's table (a 500 N/m spring below it).
+  const double table_z_m = 0.44;
+  auto driver =
+      start_driver("wrench", dir / "twists.txt", {"table_z=" + std::to_string(table_z_m)});
+  PluginUnderTest arm("ros_arm", PluginKind::arm);
+  arm.configure("armed: true\nstartup_timeout_s: 60\npose_timeout_s: 0.5\n");
+  arm.managed->activate();
+  auto& a = arm.as<Arm>();
+  // Above the table: a wrench arrives and it is zero.
+  std::optional<Eigen::Vector3d> f;
+  ASSERT_TRUE(eventually([&] { return (f = a.tool_force_n()).has_value(); }, 30.0));
+  EXPECT_LT(f->norm(), 1e-9);
+  // A driver that does not publish the wrench: no force, not zero force.
+  PluginUnderTest silent("ros_arm", PluginKind::arm);
+  silent.configure("startup_timeout_s: 60\nwrench_topic: /no_such_driver/out/tool_wrench\n");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_FALSE(silent.as<Arm>().tool_force_n().has_value());
+  // Down into the table: the table pushes the tool up (the driver's force.z < 0).
+  Twist down;
+  down.linear_mps = Eigen::Vector3d(0.0, 0.0, -0.1);
+  ASSERT_TRUE(eventually(
+      [&] {
+        a.command_twist(down);
+        f = a.tool_force_n();
+        return f && f->z() > 2.0;
+      },
+      30.0));
+  a.stop();
+  // At rest: the force is the spring's at the pose the driver reports.
+  ASSERT_TRUE(eventually(
+      [&] {
+        f = a.tool_force_n();
+        const double z_m = a.T_base_tool().translation().z();
+        return f && std::abs(f->z() - 500.0 * (table_z_m - z_m)) < 0.01;
+      },
+      10.0));
+  EXPECT_GT(f->z(), 2.0);
+  EXPECT_LT(f->head<2>().norm(), 1e-9);
+  // The driver goes: the last wrench goes stale and is no longer reported.
+  driver.reset();
+  EXPECT_TRUE(eventually([&] { return !a.tool_force_n().has_value(); }, 30.0));
 }
 
 TEST(RosGripper, TracksAWidthThroughTheDriver) {

@@ -1,10 +1,14 @@
 // A stand-in for the kinova-ros driver node: takes kinova_msgs/PoseVelocity on
 // /<robot>_driver/in/cartesian_velocity and finger velocities on in/finger_velocity,
 // integrates each message for one 10 ms control period (as the real arm applies each
-// point), and publishes out/tool_pose and out/finger_position at 100 Hz. Every velocity
-// message is logged (wall time and the six values) to log=FILE for the tests.
-// Arguments: robot=NAME log=FILE x=.. y=.. z=.. (start position; tool pointing down).
+// point), and publishes out/tool_pose, out/finger_position and out/tool_wrench at 100 Hz.
+// The wrench is a table at z = table_z pushing the tool up like a 500 N/m spring once it
+// is below, in the driver's convention (the force the arm exerts: force.z < 0 there).
+// Every velocity message is logged (wall time and the six values) to log=FILE.
+// Arguments: robot=NAME log=FILE x=.. y=.. z=.. (start position; tool pointing down)
+// table_z=.. (m, default 0).
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
 #include <ros/ros.h>
 
 #include <Eigen/Geometry>
@@ -52,6 +56,8 @@ int main(int argc, char** argv) {
   const ggtwin::test::Args args(argc, argv);
   const std::string robot = args.str("robot", "m1n6s200");
   const std::string log = args.str("log", "");
+  const double table_z_m = args.num("table_z", 0.0);
+  const double table_stiffness_npm = 500.0;
   if (!log.empty()) g_log = std::fopen(log.c_str(), "w");
   g_T_base_ee.translation() =
       Eigen::Vector3d(args.num("x", 0.0), args.num("y", 0.0), args.num("z", 0.45));
@@ -60,6 +66,7 @@ int main(int argc, char** argv) {
   const std::string ns = "/" + robot + "_driver/";
   auto pose_pub = nh.advertise<geometry_msgs::PoseStamped>(ns + "out/tool_pose", 1);
   auto finger_pub = nh.advertise<kinova_msgs::FingerPosition>(ns + "out/finger_position", 1);
+  auto wrench_pub = nh.advertise<geometry_msgs::WrenchStamped>(ns + "out/tool_wrench", 1);
   auto vel_sub = nh.subscribe(ns + "in/cartesian_velocity", 10, on_velocity);
   auto finger_sub = nh.subscribe(ns + "in/finger_velocity", 10, on_finger_velocity);
   ros::WallRate rate(100.0);
@@ -67,6 +74,7 @@ int main(int argc, char** argv) {
     ros::spinOnce();
     geometry_msgs::PoseStamped pose;
     kinova_msgs::FingerPosition fingers;
+    geometry_msgs::WrenchStamped wrench;
     {
       std::lock_guard lock(g_mutex);
       pose.header.stamp = ros::Time::now();
@@ -81,9 +89,13 @@ int main(int argc, char** argv) {
       pose.pose.orientation.y = q.y();
       pose.pose.orientation.z = q.z();
       fingers.finger1 = fingers.finger2 = static_cast<float>(g_fingers);
+      wrench.header = pose.header;
+      const double push_up_n = table_stiffness_npm * std::max(0.0, table_z_m - t.z());
+      wrench.wrench.force.z = -push_up_n;
     }
     pose_pub.publish(pose);
     finger_pub.publish(fingers);
+    wrench_pub.publish(wrench);
     rate.sleep();
   }
   if (g_log != nullptr) std::fclose(g_log);
