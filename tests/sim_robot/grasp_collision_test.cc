@@ -8,6 +8,7 @@
 
 #include "bare_bullet_world.h"
 #include "ggtwin/sim/bullet_world.h"
+#include "test_box.h"
 
 namespace {
 
@@ -25,16 +26,7 @@ Eigen::Isometry3d top_down(double x, double y, double z) {
   return T;
 }
 
-ggtwin::sim::ObjectSpec box(const Eigen::Vector3d& size_m) {
-  ggtwin::sim::ObjectSpec o;
-  o.name = "test_box";
-  o.mass_kg = 0.1;
-  ggtwin::sim::ShapePart p;
-  p.kind = ggtwin::sim::ShapePart::Kind::box;
-  p.size_m = size_m;
-  o.parts.push_back(p);
-  return o;
-}
+using ggtwin::test::box;
 
 // A 40 mm cube on the table at (0.45, 0), and the table.
 GraspCollisionChecker cube_scene() {

@@ -1,6 +1,6 @@
 // A sim_world Rig with sim_arm and sim_gripper loaded through the real plugin loader,
-// for the robot suites: stepping, a straight move of the tool, the finger bodies, a box
-// object and a scripted top-down grasp.
+// for the robot suites: stepping, a straight move of the tool, the finger bodies and a
+// scripted top-down grasp (objects: test_box.h).
 #pragma once
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include "ggtwin/scenario.h"
 #include "ggtwin/sim/physics_world.h"
 #include "ggtwin/sim/robot_registry.h"
+#include "test_box.h"
 
 namespace ggtwin::test {
 
@@ -21,18 +22,6 @@ using ggtwin::sim::PhysicsWorld;
 inline const ggtwin::PluginRegistry& plugins() {
   static const ggtwin::PluginRegistry r = ggtwin::PluginRegistry::discover();
   return r;
-}
-
-inline ggtwin::sim::ObjectSpec box(const Eigen::Vector3d& size_m, double mass_kg) {
-  ggtwin::sim::ObjectSpec o;
-  o.name = "test_box";
-  o.mass_kg = mass_kg;
-  o.friction = 0.9;
-  ggtwin::sim::ShapePart p;
-  p.kind = ggtwin::sim::ShapePart::Kind::box;
-  p.size_m = size_m;
-  o.parts.push_back(p);
-  return o;
 }
 
 // A sim_world (no objects) with sim_arm and sim_gripper; the tool starts top-down at
