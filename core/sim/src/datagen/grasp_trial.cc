@@ -53,6 +53,7 @@ class FloatingGripper {
                                                   shapes_.back().get(), inertia);
       ci.m_friction = s(o.finger_friction);
       finger_[k] = std::make_unique<btRigidBody>(ci);
+      finger_[k]->setSpinningFriction(s(o.finger_spinning_friction_m));
       finger_[k]->setActivationState(DISABLE_DEACTIVATION);
       world_.dynamics().addRigidBody(finger_[k].get());
       // Slider along the pad's own x axis, which points outwards (the URDF turns the

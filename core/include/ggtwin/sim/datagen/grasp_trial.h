@@ -29,6 +29,9 @@ struct TrialOptions {
   double hold_s = 0.2;
   double finger_mass_kg = 0.05;
   double finger_friction = 1.0;
+  // Pad torsional friction (m), as sim_gripper's: without it a cylinder held squarely
+  // swings out of two point contacts (a marker was held in 11 of 27 grasps, with it 24).
+  double finger_spinning_friction_m = 0.005;
   LiftTestOptions lift_test;
 };
 
