@@ -4,8 +4,10 @@
 // toward the predicted width by velocity control. Near the camera's minimum range
 // (`freeze_depth_m` from the surface, a margin above the SR300's 150 mm: closer, the
 // object's pixels turn invalid and the detector would see an inpainted guess) the
-// target stops updating and frames are no longer wanted; the descent stops at the goal height or on
-// contact; then close, lift back to the start height. Gains and limits default to the reference
+// target stops updating and frames are no longer wanted. The descent stops at the goal
+// height or when the tool is pushed up by `stop_force_n` (on finger contact where the arm
+// measures no force); then close, lift back to the start height. The finger width comes
+// from frames beyond `width_freeze_depth_m`. Gains and limits default to the reference
 // controller's.
 #include <algorithm>
 #include <cmath>
