@@ -27,6 +27,7 @@
 
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
+#include "ggtwin/sim/contact_scan.h"
 #include "ggtwin/sim/physics_world.h"
 #include "ggtwin/sim/robot_arm_control.h"
 #include "ggtwin/sim/robot_registry.h"
@@ -180,29 +181,17 @@ class SimArm final : public ggtwin::Arm {
   }
   void sense_tool_force(double dt_s) {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
-    btDispatcher& d = *world_->dynamics().getDispatcher();
-    const btMultiBody* self = &robot_->multibody();
-    auto hand = [this](const btCollisionObject* o) {
-      return std::find(hand_.begin(), hand_.end(), o) != hand_.end();
-    };
-    auto robot = [self](const btCollisionObject* o) {
-      const auto* c = btMultiBodyLinkCollider::upcast(o);
-      return c != nullptr && c->m_multiBody == self;
-    };
-    for (int m = 0; m < d.getNumManifolds(); ++m) {
-      const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-      const bool a = hand(pm->getBody0()), b = hand(pm->getBody1());
-      if (a == b || robot(a ? pm->getBody1() : pm->getBody0())) continue;
-      for (int c = 0; c < pm->getNumContacts(); ++c) {
-        const btManifoldPoint& pt = pm->getContactPoint(c);
-        // Impulses act on body A along the normal (B to A) and friction directions.
-        const btVector3 j = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
-                            pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                            pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
-        const Eigen::Vector3d on_a(j.x(), j.y(), j.z());
-        f += (a ? on_a : -on_a) / dt_s;
-      }
-    }
+    ggtwin::sim::for_each_outside_contact(
+        *world_->dynamics().getDispatcher(), hand_, &robot_->multibody(),
+        [&](const ggtwin::sim::OutsideContact& c) {
+          const btManifoldPoint& pt = *c.point;
+          // Impulses act on body A along the normal (B to A) and friction directions.
+          const btVector3 j = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
+                              pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                              pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+          const Eigen::Vector3d on_a(j.x(), j.y(), j.z());
+          f += (c.ours_is_body0 ? on_a : -on_a) / dt_s;
+        });
     tool_force_n_ = f;
   }
 

@@ -16,9 +16,11 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "ggtwin/error.h"
 #include "ggtwin/gripper.h"
+#include "ggtwin/sim/contact_scan.h"
 #include "ggtwin/sim/physics_world.h"
 #include "ggtwin/sim/robot_registry.h"
 
@@ -156,32 +158,18 @@ class SimGripper final : public ggtwin::Gripper {
   }
   // Contacts of each finger's collider with anything but the robot itself.
   void sense(double dt_s) {
-    const btCollisionObject* finger[2] = {robot_->collider(link_[0]), robot_->collider(link_[1])};
+    const std::vector<const btCollisionObject*> finger = {robot_->collider(link_[0]),
+                                                          robot_->collider(link_[1])};
     contact_[0] = contact_[1] = false;
     force_[0] = force_[1] = 0.0;
-    btDispatcher& d = *world_->dynamics().getDispatcher();
-    const btMultiBody* self = &robot_->multibody();
-    auto is_self = [self](const btCollisionObject* o) {
-      const auto* c = btMultiBodyLinkCollider::upcast(o);
-      return c != nullptr && c->m_multiBody == self;
-    };
-    for (int m = 0; m < d.getNumManifolds(); ++m) {
-      const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-      for (int k = 0; k < 2; ++k) {
-        const btCollisionObject* other = nullptr;
-        if (pm->getBody0() == finger[k])
-          other = pm->getBody1();
-        else if (pm->getBody1() == finger[k])
-          other = pm->getBody0();
-        if (other == nullptr || is_self(other)) continue;
-        for (int c = 0; c < pm->getNumContacts(); ++c) {
-          const btManifoldPoint& pt = pm->getContactPoint(c);
-          if (pt.getDistance() > static_cast<btScalar>(contact_distance_m_)) continue;
+    ggtwin::sim::for_each_outside_contact(
+        *world_->dynamics().getDispatcher(), finger, &robot_->multibody(),
+        [&](const ggtwin::sim::OutsideContact& c) {
+          if (c.point->getDistance() > static_cast<btScalar>(contact_distance_m_)) return;
+          const int k = c.ours == finger[0] ? 0 : 1;
           contact_[k] = true;
-          force_[k] += static_cast<double>(pt.getAppliedImpulse()) / dt_s;
-        }
-      }
-    }
+          force_[k] += static_cast<double>(c.point->getAppliedImpulse()) / dt_s;
+        });
   }
   void release() {
     if (world_ == nullptr) return;

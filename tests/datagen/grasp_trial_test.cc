@@ -65,10 +65,8 @@ TEST(GraspTrial, FingersBesideTheBoxCloseOnNothing) {
 // The marker lies across the closing direction; grasped at 9 places 10 mm apart along
 // its axis around the centre of mass.
 int marker_holds(const TrialOptions& options) {
-  ObjectSpec marker;
-  for (const auto& o : load_object_manifest(default_objects_dir() / "household.yaml").objects)
-    if (o.name == "marker") marker = o;
-  EXPECT_EQ(marker.name, "marker");
+  const ObjectSpec marker =
+      load_object_manifest(default_objects_dir() / "household.yaml").get("marker");
   const GraspCollisionChecker checker(mico());
   int held = 0;
   for (int i = -4; i <= 4; ++i) {

@@ -13,6 +13,7 @@
 
 #include "ggtwin/error.h"
 #include "ggtwin/sim/bullet_conversions.h"
+#include "ggtwin/sim/contact_scan.h"
 #include "ggtwin/sim/object_manifest.h"
 
 namespace ggtwin::sim {
@@ -457,41 +458,30 @@ LiftOutcome BulletWorld::end_lift_test(const FingerBodies& fingers,
     double force_left = 0, force_right = 0;
   };
   std::map<int, Touch> touch;
-  auto in = [](const std::vector<const btCollisionObject*>& v, const btCollisionObject* o) {
-    return std::find(v.begin(), v.end(), o) != v.end();
-  };
-  const btDispatcher& d = *world_->getDispatcher();
   const auto thresh = s(options.contact_distance_m);
-  for (int m = 0; m < d.getNumManifolds(); ++m) {
-    const btPersistentManifold* pm = const_cast<btDispatcher&>(d).getManifoldByIndexInternal(m);
-    const btCollisionObject* a = pm->getBody0();
-    const btCollisionObject* b = pm->getBody1();
-    for (int flip = 0; flip < 2; ++flip) {
-      if (flip == 1) std::swap(a, b);
-      const int id = object_id_of(a);
-      if (id < 0) continue;
-      bool touching = false;
-      double impulse = 0;
-      for (int k = 0; k < pm->getNumContacts(); ++k) {
-        const btManifoldPoint& pt = pm->getContactPoint(k);
-        if (pt.getDistance() <= thresh) {
-          touching = true;
-          impulse += static_cast<double>(pt.getAppliedImpulse());
-        }
-      }
-      if (!touching) continue;
-      Touch& t = touch[id];
-      if (in(fingers.left, b)) {
-        t.left = true;
-        t.force_left += impulse / config_.step_s;
-      } else if (in(fingers.right, b)) {
-        t.right = true;
-        t.force_right += impulse / config_.step_s;
-      } else if (b == bullet_->table.get()) {
-        t.table = true;
-      }
+  btDispatcher& d = *world_->getDispatcher();
+  std::vector<const btCollisionObject*> both = fingers.left;
+  both.insert(both.end(), fingers.right.begin(), fingers.right.end());
+  auto left = [&fingers](const btCollisionObject* o) {
+    return std::find(fingers.left.begin(), fingers.left.end(), o) != fingers.left.end();
+  };
+  for_each_outside_contact(d, both, nullptr, [&](const OutsideContact& c) {
+    const int id = object_id_of(c.other);
+    if (id < 0 || c.point->getDistance() > thresh) return;
+    Touch& t = touch[id];
+    const double force_n = static_cast<double>(c.point->getAppliedImpulse()) / config_.step_s;
+    if (left(c.ours)) {
+      t.left = true;
+      t.force_left += force_n;
+    } else {
+      t.right = true;
+      t.force_right += force_n;
     }
-  }
+  });
+  for_each_outside_contact(d, {bullet_->table.get()}, nullptr, [&](const OutsideContact& c) {
+    const int id = object_id_of(c.other);
+    if (id >= 0 && c.point->getDistance() <= thresh) touch[id].table = true;
+  });
   // Judge the object held by both fingers (largest grip), else one touching a finger.
   int chosen = -1;
   double best = -1;
