@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ggtwin/error.h"
+#include "ggtwin/quality_plateau.h"
 
 namespace ggtwin {
 namespace {
@@ -52,7 +53,15 @@ GraspMap postprocess(const RawGraspMaps& raw, const PostprocessOptions& o) {
 std::vector<ImageGrasp> grasps_from_map(const GraspMap& map, const PeakOptions& options) {
   std::vector<ImageGrasp> grasps;
   if (map.size <= 0 || options.max_peaks <= 0) return grasps;
-  auto make = [&](int row, int col) {
+  QualityPlateaus plateaus(map.quality.data(), map.size, map.size);
+  auto add = [&](int row, int col) {
+    if (options.plateau_fraction > 0.0f) {
+      // A peak on the plateau of a stronger one is the same grasp.
+      if (plateaus.covered(row, col)) return;
+      const PlateauCentre c = plateaus.centre(row, col, options.plateau_fraction);
+      row = c.row;
+      col = c.col;
+    }
     const std::size_t i = map.index(row, col);
     ImageGrasp g;
     g.u_px = col;
@@ -60,17 +69,20 @@ std::vector<ImageGrasp> grasps_from_map(const GraspMap& map, const PeakOptions& 
     g.angle_rad = wrap_grasp_angle(map.angle_rad[i]);
     g.width_px = map.width_px[i];
     g.quality = map.quality[i];
-    return g;
+    grasps.push_back(g);
   };
   // The best grasp is the global maximum of Q, wherever it lies; the local maxima
   // (spaced, thresholded, off the border) follow as alternatives.
   const auto best = std::max_element(map.quality.begin(), map.quality.end());
   const int best_index = static_cast<int>(best - map.quality.begin());
-  grasps.push_back(make(best_index / map.size, best_index % map.size));
-  for (const Peak& p : peak_local_max(map.quality.data(), map.size, map.size, options)) {
+  add(best_index / map.size, best_index % map.size);
+  // Peaks on a stronger one's plateau are dropped, so look further down the list then.
+  PeakOptions search = options;
+  if (options.plateau_fraction > 0.0f) search.max_peaks = map.size * map.size;
+  for (const Peak& p : peak_local_max(map.quality.data(), map.size, map.size, search)) {
     if (static_cast<int>(grasps.size()) == options.max_peaks) break;
     if (p.row * map.size + p.col == best_index) continue;
-    grasps.push_back(make(p.row, p.col));
+    add(p.row, p.col);
   }
   return grasps;
 }

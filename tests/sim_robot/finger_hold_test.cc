@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 
 #include "ggtwin/sim/object_manifest.h"
@@ -17,11 +16,8 @@ using ggtwin::test::scripted_grasp;
 using ggtwin::test::SimRig;
 
 ggtwin::sim::ObjectSpec household(const std::string& name) {
-  const auto set =
-      ggtwin::sim::load_object_manifest(ggtwin::sim::default_objects_dir() / "household.yaml");
-  for (const auto& o : set.objects)
-    if (o.name == name) return o;
-  throw std::runtime_error("no household object " + name);
+  return ggtwin::sim::load_object_manifest(ggtwin::sim::default_objects_dir() / "household.yaml")
+      .get(name);
 }
 
 struct HoldCase {
@@ -72,6 +68,19 @@ TEST(FingerHold, HoldsTheGolfBallAndTheToothbrush) {
     EXPECT_TRUE(out.touches_left && out.touches_right) << name;
     EXPECT_GT(out.lift_m, 0.08) << name;
   }
+}
+
+// The 66 mm ball (centre 33 mm up) is held when the pads (5 mm past the tool origin)
+// reach its middle, and squeezed out from above when they close on its upper half: the
+// reference's 20 mm below the top (tool at 46 mm) is too shallow for it, which is why
+// the controllers go 35 mm down.
+TEST(FingerHold, HoldsTheBallOnlyWhenThePadsReachItsMiddle) {
+  for (double z : {0.028, 0.035}) {
+    const auto out = grasp({"ball", 0.0, z});
+    EXPECT_TRUE(out.success) << "tool at " << z << " m: " << out.reason;
+  }
+  const auto high = grasp({"ball", 0.0, 0.046});
+  EXPECT_FALSE(high.success) << "tool at 0.046 m: " << high.reason;
 }
 
 }  // namespace

@@ -19,6 +19,10 @@ struct PeakOptions {
   float threshold = 0.1f;   // absolute: value must be strictly greater
   int exclude_border = -1;  // px; -1 = min_distance (skimage's exclude_border=True)
   int max_peaks = 3;
+  // grasps_from_map only: each grasp moves to the centre of its plateau of Q at or above
+  // this fraction of its own value (quality_plateau.h), and peaks on the plateau of a
+  // stronger one are dropped; 0 = off, the reference's argmax and peaks.
+  float plateau_fraction = 0.0f;
 };
 
 std::vector<Peak> peak_local_max(const float* values, int rows, int cols,

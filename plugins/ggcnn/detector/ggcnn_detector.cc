@@ -2,6 +2,7 @@
 // -> inpaint -> mean-subtract, clip -> GG-CNN (oneDNN) -> angle/width decoding and
 // Gaussian filtering -> best grasp and local maxima -> back-projection (Eq. 1).
 #include <chrono>
+#include <optional>
 
 #include "ggcnn/architectures.h"
 #include "ggcnn/dnnl_network.h"
@@ -10,6 +11,7 @@
 #include "ggcnn/threading.h"
 #include "ggtwin/depth_preprocess.h"
 #include "ggtwin/error.h"
+#include "ggtwin/grasp_centring.h"
 #include "ggtwin/grasp_detector.h"
 #include "ggtwin/grasp_transforms.h"
 
@@ -59,10 +61,20 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     post_.peaks.max_peaks = static_cast<int>(p.get_int("top_k", 3));
     post_.peaks.min_distance = static_cast<int>(p.get_int("min_distance_px", 10));
     post_.peaks.threshold = static_cast<float>(p.get_double("threshold", 0.1));
+    post_.peaks.plateau_fraction = static_cast<float>(p.get_double("plateau_fraction", 0.0));
+    centre_on_depth_ = p.get_bool("centre_on_depth", true);
+    centring_.grasp_depth_m = p.get_double("centre_grasp_depth_m", centring_.grasp_depth_m);
+    centring_.max_extent_m = p.get_double("centre_max_extent_m", centring_.max_extent_m);
+    centring_.max_shift_m = p.get_double("centre_max_shift_m", centring_.max_shift_m);
     const int threads = static_cast<int>(p.get_int("threads", 2));
     if (crop_px_ <= 0) p.fail("crop_px", "must be positive");
     if (post_.peaks.max_peaks <= 0) p.fail("top_k", "must be positive");
+    if (!(post_.peaks.plateau_fraction >= 0.0f && post_.peaks.plateau_fraction < 1.0f))
+      p.fail("plateau_fraction", "must be in [0, 1)");
     if (threads <= 0) p.fail("threads", "must be positive");
+    if (!(centring_.grasp_depth_m >= 0.0)) p.fail("centre_grasp_depth_m", "must not be negative");
+    if (!(centring_.max_extent_m > 0.0)) p.fail("centre_max_extent_m", "must be positive");
+    if (!(centring_.max_shift_m >= 0.0)) p.fail("centre_max_shift_m", "must not be negative");
     // ModelError is an InputError: a bad weights file exits 2 in the CLI.
     const ggcnn::NetworkModel model = ggcnn::load_network_model(model_path, arch);
     arch_ = model.architecture;
@@ -89,16 +101,48 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     const ggtwin::PreparedDepth& in = inf.prepared;
 
     const auto t3 = Clock::now();
+    // Grid pixel -> surface point in the base frame, on the depth the network saw.
+    const ggtwin::SurfaceLookup surface = [&](int col, int row) -> std::optional<Eigen::Vector3d> {
+      const int n = window.output_size;
+      if (col < 0 || row < 0 || col >= n || row >= n) return std::nullopt;
+      const double d = in.depth_m[det.map.index(row, col)];
+      if (!(d > 0.0)) return std::nullopt;
+      return frame.T_base_camera *
+             frame.intrinsics.deproject(window.input_u(col), window.input_v(row), d);
+    };
+    // Centring needs to know which way is up: a frame without a pose (the identity, as
+    // from `ggtwin detect`) or one not looking down at a table keeps the paper's grasps.
+    const bool looks_down = frame.T_base_camera.linear().col(2).z() < -0.5;
     for (const ggtwin::ImageGrasp& g : inf.grasps) {
-      const double depth_m =
+      ggtwin::ImageGrasp grid = g;
+      double depth_m =
           in.depth_m[det.map.index(static_cast<int>(g.v_px), static_cast<int>(g.u_px))];
-      ggtwin::ImageGrasp gi = g;  // network pixels -> the frame's pixels
-      gi.u_px = window.input_u(g.u_px);
-      gi.v_px = window.input_v(g.v_px);
-      gi.width_px = g.width_px * window.scale();
+      std::optional<ggtwin::WorldGrasp> centred;
+      if (centre_on_depth_ && looks_down) {
+        ggtwin::ImageGrasp in_frame = g;
+        in_frame.u_px = window.input_u(g.u_px);
+        in_frame.v_px = window.input_v(g.v_px);
+        in_frame.width_px = g.width_px * window.scale();
+        const ggtwin::WorldGrasp w =
+            ggtwin::image_to_world(in_frame, depth_m, frame.intrinsics, frame.T_base_camera);
+        const double px_per_m = frame.intrinsics.fx / window.scale() / depth_m;
+        const ggtwin::CentredGrasp c =
+            ggtwin::centre_grasp_on_depth(g, w, surface, px_per_m, centring_);
+        if (c.moved) {
+          grid = c.image;
+          depth_m =
+              in.depth_m[det.map.index(static_cast<int>(grid.v_px), static_cast<int>(grid.u_px))];
+          centred = c.world;
+        }
+      }
+      ggtwin::ImageGrasp gi = grid;  // network pixels -> the frame's pixels
+      gi.u_px = window.input_u(grid.u_px);
+      gi.v_px = window.input_v(grid.v_px);
+      gi.width_px = grid.width_px * window.scale();
       det.image_grasps.push_back(gi);
       det.world_grasps.push_back(
-          ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera));
+          centred ? *centred
+                  : ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera));
       det.depth_m.push_back(depth_m);
     }
     det.stage_ms["grasps"] = ms_since(t3);
@@ -112,6 +156,8 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
   ggtwin::PostprocessOptions post_;
   int crop_px_ = 400;
   int input_size_ = 300;
+  bool centre_on_depth_ = true;
+  ggtwin::CentringOptions centring_;
 };
 
 }  // namespace

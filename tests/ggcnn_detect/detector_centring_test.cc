@@ -1,0 +1,111 @@
+// The ggcnn detector's centring (centre_on_depth, on by default): on a 66 mm ball seen
+// from the side by the twin's camera, the shipped model's best grasp ends up within a
+// few millimetres of the ball's centre along its closing axis; a frame without a pose
+// (the identity, as `ggtwin detect` passes) keeps the network's own grasps.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "ggtwin/error.h"
+#include "ggtwin/grasp_detector.h"
+#include "ggtwin/plugin_registry.h"
+#include "ggtwin/sim/bullet_world.h"
+#include "ggtwin/sim/object_manifest.h"
+#include "ggtwin/sim/render_depth.h"
+#include "ggtwin/sim/render_mesh.h"
+#include "ggtwin/sim/sr300_model.h"
+
+namespace ggtwin {
+namespace {
+
+std::shared_ptr<GraspDetector> ggcnn(const std::string& yaml) {
+  static const PluginRegistry registry = PluginRegistry::discover();
+  const auto* p = registry.find("ggcnn");
+  if (p == nullptr) throw std::runtime_error("ggcnn plugin not found");
+  auto d = std::dynamic_pointer_cast<GraspDetector>(p->create());
+  PluginContext ctx;
+  ctx.role = "detector";
+  ctx.params = Params::from_yaml(yaml, "detector_centring_test.yaml");
+  d->configure(ctx);
+  return d;
+}
+
+struct BallView {
+  DepthFrame frame;
+  Eigen::Vector3d centre_m;
+};
+
+// The household ball 130 mm to the side of the wrist camera's view axis, 400 mm up,
+// the camera tilted 14 degrees as at the scenarios' start pose.
+BallView ball_view() {
+  sim::BulletWorld world;
+  const sim::ObjectSpec ball =
+      sim::load_object_manifest(sim::default_objects_dir() / "household.yaml").get("ball");
+  BallView v;
+  v.centre_m = Eigen::Vector3d(0.45, 0.09, world.table_top_z_m() + 0.033);
+  Eigen::Isometry3d T_base_ball = Eigen::Isometry3d::Identity();
+  T_base_ball.translation() = v.centre_m;
+  world.add_object(ball, T_base_ball);
+  v.frame.T_base_camera = Eigen::Isometry3d::Identity();
+  v.frame.T_base_camera.linear() =
+      Eigen::AngleAxisd(M_PI + 0.2443, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  v.frame.T_base_camera.translation() = Eigen::Vector3d(0.45, -0.037, 0.40);
+  v.frame.intrinsics = sr300_intrinsics(640, 480);
+  sim::DepthRendererOptions ro;
+  ro.backend = "raycast";
+  const auto renderer = sim::make_depth_renderer(ro);
+  sim::RenderMeshCache cache;
+  const sim::RenderedDepth clean = renderer->render(sim::collect_render_scene(world, cache),
+                                                    v.frame.intrinsics, v.frame.T_base_camera);
+  v.frame.image = sim::apply_sr300_model(clean, v.frame.intrinsics, sim::Sr300Options{}, 5, 0);
+  return v;
+}
+
+double along_closing_axis_m(const WorldGrasp& g, const Eigen::Vector3d& centre_m) {
+  const Eigen::Vector3d axis(std::cos(g.angle_rad), std::sin(g.angle_rad), 0.0);
+  return (g.position_m - centre_m).dot(axis);
+}
+
+TEST(DetectorCentring, PutsTheBestGraspOnABallWithinMillimetresOfItsCentre) {
+  const BallView v = ball_view();
+  const Detection off = ggcnn("{centre_on_depth: false}")->detect(v.frame);
+  const Detection on = ggcnn("{}")->detect(v.frame);
+  ASSERT_FALSE(off.world_grasps.empty());
+  ASSERT_FALSE(on.world_grasps.empty());
+  const WorldGrasp& raw = off.world_grasps.front();
+  const WorldGrasp& centred = on.world_grasps.front();
+  // Both on the ball.
+  EXPECT_LT((raw.position_m - v.centre_m).head<2>().norm(), 0.033);
+  EXPECT_LT((centred.position_m - v.centre_m).head<2>().norm(), 0.033);
+  std::printf("along the closing axis from the ball's centre: %.1f mm raw, %.1f mm centred\n",
+              1000 * along_closing_axis_m(raw, v.centre_m),
+              1000 * along_closing_axis_m(centred, v.centre_m));
+  EXPECT_LT(std::abs(along_closing_axis_m(centred, v.centre_m)), 0.004);
+  EXPECT_GE(centred.width_m, 0.055);  // the ball's extent, at least
+  EXPECT_DOUBLE_EQ(centred.angle_rad, raw.angle_rad);
+}
+
+TEST(DetectorCentring, LeavesAFrameWithoutAPoseAsTheNetworkSawIt) {
+  BallView v = ball_view();
+  v.frame.T_base_camera = Eigen::Isometry3d::Identity();
+  const Detection off = ggcnn("{centre_on_depth: false}")->detect(v.frame);
+  const Detection on = ggcnn("{}")->detect(v.frame);
+  ASSERT_EQ(on.image_grasps.size(), off.image_grasps.size());
+  for (std::size_t i = 0; i < on.image_grasps.size(); ++i) {
+    EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);
+    EXPECT_EQ(on.image_grasps[i].v_px, off.image_grasps[i].v_px);
+  }
+}
+
+TEST(DetectorCentring, RefusesBadLimits) {
+  EXPECT_THROW(ggcnn("{centre_max_extent_m: 0}"), InputError);
+  EXPECT_THROW(ggcnn("{centre_max_shift_m: -0.01}"), InputError);
+  EXPECT_THROW(ggcnn("{centre_grasp_depth_m: -0.01}"), InputError);
+  EXPECT_THROW(ggcnn("{plateau_fraction: 1.0}"), InputError);
+}
+
+}  // namespace
+}  // namespace ggtwin
