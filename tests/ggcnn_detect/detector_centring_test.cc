@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -97,6 +98,55 @@ TEST(DetectorCentring, LeavesAFrameWithoutAPoseAsTheNetworkSawIt) {
   for (std::size_t i = 0; i < on.image_grasps.size(); ++i) {
     EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);
     EXPECT_EQ(on.image_grasps[i].v_px, off.image_grasps[i].v_px);
+  }
+}
+
+sim::ObjectSpec box_spec(const Eigen::Vector3d& size_m) {
+  sim::ObjectSpec box;
+  box.name = "box";
+  box.set = "test";
+  sim::ShapePart part;
+  part.kind = sim::ShapePart::Kind::box;
+  part.size_m = size_m;
+  box.parts.push_back(part);
+  return box;
+}
+
+// A 120 mm slab beside a 30 mm block, seen from straight above: every grasp on the slab
+// is too wide for the 70 mm fingers and must come after every grasp that fits.
+TEST(DetectorCentring, PutsGraspsTooWideForTheFingersLast) {
+  sim::BulletWorld world;
+  const double table_z = world.table_top_z_m();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.42, -0.03, table_z + 0.02);
+  world.add_object(box_spec({0.12, 0.12, 0.04}), T);
+  T.translation() = Eigen::Vector3d(0.50, 0.07, table_z + 0.02);
+  world.add_object(box_spec({0.03, 0.05, 0.04}), T);
+  DepthFrame frame;
+  frame.T_base_camera = Eigen::Isometry3d::Identity();
+  frame.T_base_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  frame.T_base_camera.translation() = Eigen::Vector3d(0.45, 0.0, table_z + 0.40);
+  frame.intrinsics = sr300_intrinsics(640, 480);
+  sim::DepthRendererOptions ro;
+  ro.backend = "raycast";
+  sim::RenderMeshCache cache;
+  const sim::RenderedDepth clean = sim::make_depth_renderer(ro)->render(
+      sim::collect_render_scene(world, cache), frame.intrinsics, frame.T_base_camera);
+  frame.image = sim::apply_sr300_model(clean, frame.intrinsics, sim::Sr300Options{}, 5, 0);
+  auto on_slab = [](const WorldGrasp& g) {
+    return std::abs(g.position_m.x() - 0.42) < 0.05 && std::abs(g.position_m.y() + 0.03) < 0.05;
+  };
+  const Detection off = ggcnn("{top_k: 8, demote_too_wide: false}")->detect(frame);
+  const Detection on = ggcnn("{top_k: 8}")->detect(frame);
+  int slab_before_block = 0;
+  for (std::size_t i = 0; i + 1 < off.world_grasps.size(); ++i)
+    if (on_slab(off.world_grasps[i]) && !on_slab(off.world_grasps[i + 1])) ++slab_before_block;
+  ASSERT_GT(slab_before_block, 0) << "the network ranked the block first anyway: no test";
+  ASSERT_EQ(on.world_grasps.size(), off.world_grasps.size());
+  bool seen_slab = false;
+  for (const WorldGrasp& g : on.world_grasps) {
+    if (on_slab(g)) seen_slab = true;
+    EXPECT_FALSE(seen_slab && !on_slab(g)) << "a grasp that fits comes after one on the slab";
   }
 }
 

@@ -23,6 +23,10 @@ struct Detection {
   std::map<std::string, double> stage_ms;           // latency per stage, for benchmarks and logs
 };
 
+// Reorders a detection's grasps (image, world and depth together) so that the flagged
+// ones come last, each group keeping its order. `flagged` has one entry per grasp.
+void move_flagged_grasps_last(Detection& detection, const std::vector<bool>& flagged);
+
 class GraspDetector : public Plugin {
  public:
   ~GraspDetector() override;

@@ -63,6 +63,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     post_.peaks.threshold = static_cast<float>(p.get_double("threshold", 0.1));
     post_.peaks.plateau_fraction = static_cast<float>(p.get_double("plateau_fraction", 0.0));
     centre_on_depth_ = p.get_bool("centre_on_depth", true);
+    demote_too_wide_ = p.get_bool("demote_too_wide", true);
     centring_.grasp_depth_m = p.get_double("centre_grasp_depth_m", centring_.grasp_depth_m);
     centring_.max_extent_m = p.get_double("centre_max_extent_m", centring_.max_extent_m);
     centring_.max_shift_m = p.get_double("centre_max_shift_m", centring_.max_shift_m);
@@ -113,11 +114,13 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     // Centring needs to know which way is up: a frame without a pose (the identity, as
     // from `ggtwin detect`) or one not looking down at a table keeps the paper's grasps.
     const bool looks_down = frame.T_base_camera.linear().col(2).z() < -0.5;
+    std::vector<bool> too_wide;
     for (const ggtwin::ImageGrasp& g : inf.grasps) {
       ggtwin::ImageGrasp grid = g;
       double depth_m =
           in.depth_m[det.map.index(static_cast<int>(g.v_px), static_cast<int>(g.u_px))];
       std::optional<ggtwin::WorldGrasp> centred;
+      bool wide = false;
       if (centre_on_depth_ && looks_down) {
         ggtwin::ImageGrasp in_frame = g;
         in_frame.u_px = window.input_u(g.u_px);
@@ -128,6 +131,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
         const double px_per_m = frame.intrinsics.fx / window.scale() / depth_m;
         const ggtwin::CentredGrasp c =
             ggtwin::centre_grasp_on_depth(g, w, surface, px_per_m, centring_);
+        wide = c.extent_m > centring_.max_extent_m;
         if (c.moved) {
           grid = c.image;
           depth_m =
@@ -144,7 +148,11 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
           centred ? *centred
                   : ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera));
       det.depth_m.push_back(depth_m);
+      too_wide.push_back(wide);
     }
+    // A grasp across more object than the fingers open to lands a finger on it: the
+    // ones that fit go first, each group in the network's order.
+    if (demote_too_wide_) ggtwin::move_flagged_grasps_last(det, too_wide);
     det.stage_ms["grasps"] = ms_since(t3);
     det.stage_ms["total"] = ms_since(t0);
     return det;
@@ -156,7 +164,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
   ggtwin::PostprocessOptions post_;
   int crop_px_ = 400;
   int input_size_ = 300;
-  bool centre_on_depth_ = true;
+  bool centre_on_depth_ = true, demote_too_wide_ = true;
   ggtwin::CentringOptions centring_;
 };
 
