@@ -18,6 +18,7 @@
 #include "ggtwin/sim/render_depth.h"
 #include "ggtwin/sim/render_mesh.h"
 #include "ggtwin/sim/sr300_model.h"
+#include "test_box.h"
 
 namespace ggtwin {
 namespace {
@@ -101,17 +102,6 @@ TEST(DetectorCentring, LeavesAFrameWithoutAPoseAsTheNetworkSawIt) {
   }
 }
 
-sim::ObjectSpec box_spec(const Eigen::Vector3d& size_m) {
-  sim::ObjectSpec box;
-  box.name = "box";
-  box.set = "test";
-  sim::ShapePart part;
-  part.kind = sim::ShapePart::Kind::box;
-  part.size_m = size_m;
-  box.parts.push_back(part);
-  return box;
-}
-
 // A 120 mm slab beside a 30 mm block, seen from straight above: every grasp on the slab
 // is too wide for the 70 mm fingers and must come after every grasp that fits.
 TEST(DetectorCentring, PutsGraspsTooWideForTheFingersLast) {
@@ -119,9 +109,9 @@ TEST(DetectorCentring, PutsGraspsTooWideForTheFingersLast) {
   const double table_z = world.table_top_z_m();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(0.42, -0.03, table_z + 0.02);
-  world.add_object(box_spec({0.12, 0.12, 0.04}), T);
+  world.add_object(test::box({0.12, 0.12, 0.04}), T);
   T.translation() = Eigen::Vector3d(0.50, 0.07, table_z + 0.02);
-  world.add_object(box_spec({0.03, 0.05, 0.04}), T);
+  world.add_object(test::box({0.03, 0.05, 0.04}), T);
   DepthFrame frame;
   frame.T_base_camera = Eigen::Isometry3d::Identity();
   frame.T_base_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;

@@ -15,6 +15,7 @@
 #include "ggtwin/sim/render_depth.h"
 #include "ggtwin/sim/render_mesh.h"
 #include "ggtwin/sim/sr300_model.h"
+#include "test_box.h"
 
 namespace ggtwin {
 namespace {
@@ -32,13 +33,7 @@ TEST(ShippedModel, FindsAGraspOnARenderedBoxAndOneOfThreeAcrossIt) {
   ASSERT_TRUE(std::filesystem::exists(kShippedModel)) << kShippedModel;
   constexpr double kYaw = 1.1;  // rad, the box's long side in the base frame (63 deg in the image)
   const Eigen::Vector3d size_m(0.09, 0.035, 0.05);
-  sim::ObjectSpec box;
-  box.name = "box";
-  box.set = "test";
-  sim::ShapePart part;
-  part.kind = sim::ShapePart::Kind::box;
-  part.size_m = size_m;
-  box.parts.push_back(part);
+  const sim::ObjectSpec box = test::box(size_m);
   sim::BulletWorld world;
   Eigen::Isometry3d T_base_box = Eigen::Isometry3d::Identity();
   T_base_box.linear() = Eigen::AngleAxisd(kYaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

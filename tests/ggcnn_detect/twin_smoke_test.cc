@@ -17,7 +17,8 @@ TEST(TwinSmoke, OpenLoopAttemptRunsThroughEveryTwinPlugin) {
     GTEST_SKIP() << "shared data absent (official GG-CNN weights): " << shared_data_dir();
   }
   const auto out = test::scratch_dir("twin_smoke");
-  const auto scenario = std::filesystem::path(GGTWIN_TEST_SOURCE_DIR) / ".." / "apps" / "scenarios" / "smoke_twin.yaml";
+  const auto scenario = std::filesystem::path(GGTWIN_TEST_SOURCE_DIR) / ".." / "apps" /
+                        "scenarios" / "smoke_twin.yaml";
   const auto r = test::run_ggtwin("run " + scenario.string() + " --out " + out.string());
   if (r.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << r.output;
   ASSERT_EQ(r.exit_code, 0) << r.output;

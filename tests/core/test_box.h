@@ -1,4 +1,4 @@
-// A box object for the robot suites (friction 0.9, like rubber on plastic).
+// A box object for the test suites (friction 0.9, like rubber on plastic).
 #pragma once
 
 #include <Eigen/Core>
