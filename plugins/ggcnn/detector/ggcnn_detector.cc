@@ -1,6 +1,11 @@
 // Detector "ggcnn": the paper's pipeline. Depth frame -> centred square crop -> 300 px
 // -> inpaint -> mean-subtract, clip -> GG-CNN (oneDNN) -> angle/width decoding and
 // Gaussian filtering -> best grasp and local maxima -> back-projection (Eq. 1).
+// Then, not in the paper, where the frame's camera looks down: each grasp is centred on
+// the object along its closing axis (centre_on_depth; the ball of the household set was
+// 15-20 mm off and never grasped without it), and grasps across more object than the
+// fingers open to go last (demote_too_wide). Tried and left out: turning such grasps'
+// axes to where the object is narrowest (207 against 210 of 400 static attempts).
 #include <chrono>
 #include <optional>
 
