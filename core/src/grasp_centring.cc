@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <vector>
 
 namespace ggtwin {
 
@@ -22,41 +22,40 @@ CentredGrasp centre_grasp_on_depth(const ImageGrasp& image, const WorldGrasp& wo
   const double half_jaw_px = 0.5 * o.jaw_m * px_per_m;
 
   double t_minus = 0.0, t_plus = 0.0;  // outermost object points along the axis, m
-  double best_gap = std::numeric_limits<double>::infinity();
-  auto walk = [&](double off_px, double sign, double shift_goal) {
+  struct Sample {
+    int u, v;
+    Eigen::Vector3d p;
+    double t;  // along the axis from the centre, m
+  };
+  std::vector<Sample> centre_line;  // object pixels of the centre line
+  auto walk = [&](double off_px, double sign) {
     for (double s = 0.0; s <= max_px; s += 1.0) {
-      const double uu = u0 + off_px * across.x() + sign * s * dir.x();
-      const double vv = v0 + off_px * across.y() + sign * s * dir.y();
-      const int iu = static_cast<int>(std::lround(uu)), iv = static_cast<int>(std::lround(vv));
+      const int iu = static_cast<int>(std::lround(u0 + off_px * across.x() + sign * s * dir.x()));
+      const int iv = static_cast<int>(std::lround(v0 + off_px * across.y() + sign * s * dir.y()));
       const std::optional<Eigen::Vector3d> p = surface(iu, iv);
       if (!p || !(p->z() > floor_z)) return;
       const double t = (*p - *centre).dot(axis);
-      if (!std::isnan(shift_goal)) {
-        // Second pass: the centre line's pixel nearest the new centre.
-        const double gap = std::abs(t - shift_goal);
-        if (gap < best_gap) {
-          best_gap = gap;
-          out.image.u_px = iu;
-          out.image.v_px = iv;
-          out.world.position_m = *p;
-        }
-        continue;
-      }
       t_minus = std::min(t_minus, t);
       t_plus = std::max(t_plus, t);
+      if (off_px == 0.0) centre_line.push_back({iu, iv, *p, t});
     }
   };
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (double off : {0.0, -half_jaw_px, half_jaw_px})
-    for (double sign : {-1.0, 1.0}) walk(off, sign, nan);
+    for (double sign : {-1.0, 1.0}) walk(off, sign);
   out.extent_m = t_plus - t_minus;
-  if (out.extent_m > o.max_extent_m) return out;
+  if (out.extent_m > o.max_extent_m || centre_line.empty()) return out;
   const double shift = std::clamp(0.5 * (t_plus + t_minus), -o.max_shift_m, o.max_shift_m);
-  for (double sign : {-1.0, 1.0}) walk(0.0, sign, shift);
+  // The image pixel: the centre line's nearest the new centre.
+  const Sample& nearest = *std::min_element(centre_line.begin(), centre_line.end(),
+                                            [shift](const Sample& a, const Sample& b) {
+                                              return std::abs(a.t - shift) < std::abs(b.t - shift);
+                                            });
+  out.image.u_px = nearest.u;
+  out.image.v_px = nearest.v;
   // The centre goes exactly `shift` along the axis from where it was, at the height of
   // the surface found there.
   const Eigen::Vector3d moved = *centre + shift * axis;
-  out.world.position_m = Eigen::Vector3d(moved.x(), moved.y(), out.world.position_m.z());
+  out.world.position_m = Eigen::Vector3d(moved.x(), moved.y(), nearest.p.z());
   out.world.width_m = std::max(world.width_m, out.extent_m);
   out.image.width_px = std::max(image.width_px, out.extent_m * px_per_m);
   out.moved = true;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "ggtwin/error.h"
 #include "ggtwin/quality_plateau.h"
@@ -53,12 +54,14 @@ GraspMap postprocess(const RawGraspMaps& raw, const PostprocessOptions& o) {
 std::vector<ImageGrasp> grasps_from_map(const GraspMap& map, const PeakOptions& options) {
   std::vector<ImageGrasp> grasps;
   if (map.size <= 0 || options.max_peaks <= 0) return grasps;
-  QualityPlateaus plateaus(map.quality.data(), map.size, map.size);
+  // Only with plateau_fraction: a label per map pixel, too much to fill every frame.
+  std::optional<QualityPlateaus> plateaus;
+  if (options.plateau_fraction > 0.0f) plateaus.emplace(map.quality.data(), map.size, map.size);
   auto add = [&](int row, int col) {
-    if (options.plateau_fraction > 0.0f) {
+    if (plateaus) {
       // A peak on the plateau of a stronger one is the same grasp.
-      if (plateaus.covered(row, col)) return;
-      const PlateauCentre c = plateaus.centre(row, col, options.plateau_fraction);
+      if (plateaus->covered(row, col)) return;
+      const PlateauCentre c = plateaus->centre(row, col, options.plateau_fraction);
       row = c.row;
       col = c.col;
     }
@@ -78,7 +81,7 @@ std::vector<ImageGrasp> grasps_from_map(const GraspMap& map, const PeakOptions& 
   add(best_index / map.size, best_index % map.size);
   // Peaks on a stronger one's plateau are dropped, so look further down the list then.
   PeakOptions search = options;
-  if (options.plateau_fraction > 0.0f) search.max_peaks = map.size * map.size;
+  if (plateaus) search.max_peaks = map.size * map.size;
   for (const Peak& p : peak_local_max(map.quality.data(), map.size, map.size, search)) {
     if (static_cast<int>(grasps.size()) == options.max_peaks) break;
     if (p.row * map.size + p.col == best_index) continue;

@@ -120,39 +120,36 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     // from `ggtwin detect`) or one not looking down at a table keeps the paper's grasps.
     const bool looks_down = frame.T_base_camera.linear().col(2).z() < -0.5;
     std::vector<bool> too_wide;
+    // Network pixels -> the frame's pixels.
+    auto in_frame = [&window](ggtwin::ImageGrasp g) {
+      g.u_px = window.input_u(g.u_px);
+      g.v_px = window.input_v(g.v_px);
+      g.width_px *= window.scale();
+      return g;
+    };
     for (const ggtwin::ImageGrasp& g : inf.grasps) {
-      ggtwin::ImageGrasp grid = g;
-      double depth_m =
+      const double depth_m =
           in.depth_m[det.map.index(static_cast<int>(g.v_px), static_cast<int>(g.u_px))];
-      std::optional<ggtwin::WorldGrasp> centred;
+      ggtwin::ImageGrasp gi = in_frame(g);
+      ggtwin::WorldGrasp w =
+          ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera);
+      double used_depth_m = depth_m;
       bool wide = false;
       if (centre_on_depth_ && looks_down) {
-        ggtwin::ImageGrasp in_frame = g;
-        in_frame.u_px = window.input_u(g.u_px);
-        in_frame.v_px = window.input_v(g.v_px);
-        in_frame.width_px = g.width_px * window.scale();
-        const ggtwin::WorldGrasp w =
-            ggtwin::image_to_world(in_frame, depth_m, frame.intrinsics, frame.T_base_camera);
         const double px_per_m = frame.intrinsics.fx / window.scale() / depth_m;
         const ggtwin::CentredGrasp c =
             ggtwin::centre_grasp_on_depth(g, w, surface, px_per_m, centring_);
         wide = c.extent_m > centring_.max_extent_m;
         if (c.moved) {
-          grid = c.image;
-          depth_m =
-              in.depth_m[det.map.index(static_cast<int>(grid.v_px), static_cast<int>(grid.u_px))];
-          centred = c.world;
+          gi = in_frame(c.image);
+          w = c.world;
+          used_depth_m = in.depth_m[det.map.index(static_cast<int>(c.image.v_px),
+                                                  static_cast<int>(c.image.u_px))];
         }
       }
-      ggtwin::ImageGrasp gi = grid;  // network pixels -> the frame's pixels
-      gi.u_px = window.input_u(grid.u_px);
-      gi.v_px = window.input_v(grid.v_px);
-      gi.width_px = grid.width_px * window.scale();
       det.image_grasps.push_back(gi);
-      det.world_grasps.push_back(
-          centred ? *centred
-                  : ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera));
-      det.depth_m.push_back(depth_m);
+      det.world_grasps.push_back(w);
+      det.depth_m.push_back(used_depth_m);
       too_wide.push_back(wide);
     }
     // A grasp across more object than the fingers open to lands a finger on it: the
