@@ -55,11 +55,7 @@ class ClosedLoopController final : public ggtwin::Controller {
     freeze_depth_m_ = p.get_double("freeze_depth_m", 0.19);
     width_freeze_depth_m_ = p.get_double("width_freeze_depth_m", 0.25);
     min_quality_ = p.get_double("min_quality", 0.2);
-    // Tool 50 mm below the grasp's surface (at most down to min_tool_z_m): the pads must
-    // reach an object's widest part, and a ball gripped on its upper half is squeezed out
-    // (FingerHold.HoldsTheBallOnlyWhenThePadsReachItsMiddle). 20 mm held 155 of 400
-    // static attempts, 50 mm 192 (with the detector's centring).
-    grasp_depth_m_ = p.get_double("grasp_depth_m", 0.05);
+    grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m);
     min_tool_z_m_ = p.get_double("min_tool_z_m", 0.006);
     width_margin_m_ = p.get_double("width_margin_m", 0.02);
     finger_gain_ = p.get_double("finger_gain_per_s", 5.0);
@@ -207,8 +203,8 @@ class ClosedLoopController final : public ggtwin::Controller {
   double descent_bias_mps_ = 0.04, yaw_gain_ = 2.5, max_yaw_radps_ = 1.5;
   int candidates_ = 3, average_over_ = 3;
   double min_quality_ = 0.2;
-  double freeze_depth_m_ = 0.19, width_freeze_depth_m_ = 0.25, grasp_depth_m_ = 0.05,
-         min_tool_z_m_ = 0.006;
+  double freeze_depth_m_ = 0.19, width_freeze_depth_m_ = 0.25,
+         grasp_depth_m_ = ggtwin::kDefaultGraspDepth_m, min_tool_z_m_ = 0.006;
   double width_margin_m_ = 0.02, finger_gain_ = 5.0, max_finger_mps_ = 0.1;
   double close_force_n_ = 20.0, close_time_s_ = 0.8, max_wait_s_ = 2.0, max_approach_s_ = 12.0;
   double stop_force_n_ = 5.0;

@@ -53,11 +53,7 @@ class OpenLoopController final : public ggtwin::Controller {
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
     pregrasp_height_m_ = p.get_double("pregrasp_height_m", 0.17);
-    // Tool 50 mm below the grasp's surface (at most down to min_tool_z_m): the pads must
-    // reach an object's widest part, and a ball gripped on its upper half is squeezed out
-    // (FingerHold.HoldsTheBallOnlyWhenThePadsReachItsMiddle). 20 mm held 155 of 400
-    // static attempts, 50 mm 192 (with the detector's centring).
-    grasp_depth_m_ = p.get_double("grasp_depth_m", 0.05);
+    grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m);
     min_tool_z_m_ = p.get_double("min_tool_z_m", 0.006);
     width_margin_m_ = p.get_double("width_margin_m", 0.02);
     gain_ = p.get_double("gain", 2.5);
@@ -179,7 +175,8 @@ class OpenLoopController final : public ggtwin::Controller {
     return cmd;
   }
 
-  double pregrasp_height_m_ = 0.17, grasp_depth_m_ = 0.05, min_tool_z_m_ = 0.006;
+  double pregrasp_height_m_ = 0.17, grasp_depth_m_ = ggtwin::kDefaultGraspDepth_m,
+         min_tool_z_m_ = 0.006;
   double width_margin_m_ = 0.02, gain_ = 2.5, max_linear_mps_ = 0.15, max_yaw_radps_ = 1.5;
   double tolerance_m_ = 0.003, close_force_n_ = 20.0, close_time_s_ = 0.8, stop_force_n_ = 2.0;
   double max_wait_s_ = 2.0, max_approach_s_ = 12.0;
