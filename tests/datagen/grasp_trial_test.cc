@@ -12,6 +12,7 @@
 #include "ggtwin/sim/datagen/grasp_candidates.h"
 #include "ggtwin/sim/datagen/image_generator.h"
 #include "ggtwin/sim/object_manifest.h"
+#include "test_box.h"
 
 namespace ggtwin::sim::datagen {
 namespace {
@@ -22,14 +23,8 @@ const RobotModel& mico() {
 }
 
 Scene box_scene() {
-  ObjectSpec box;
+  ObjectSpec box = ggtwin::test::box(Eigen::Vector3d::Constant(0.04));
   box.name = "box40";
-  box.mass_kg = 0.1;
-  box.friction = 0.9;
-  ShapePart p;
-  p.kind = ShapePart::Kind::box;
-  p.size_m = Eigen::Vector3d::Constant(0.04);
-  box.parts.push_back(p);
   Scene s;
   s.objects.push_back(box);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
