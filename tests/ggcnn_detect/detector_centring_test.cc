@@ -1,12 +1,15 @@
 // The ggcnn detector's centring (centre_on_depth, on by default): on a 66 mm ball seen
 // from the side by the twin's camera, the shipped model's best grasp ends up within a
-// few millimetres of the ball's centre along its closing axis; a frame without a pose
-// (the identity, as `ggtwin detect` passes) keeps the network's own grasps.
+// few millimetres of the ball's centre along its closing axis; a frame whose camera does
+// not look down at the table (70 degrees off the vertical; or no pose at all, the identity
+// `ggtwin detect` passes) keeps the network's own grasps. Grasps too wide for the fingers
+// go last.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -35,34 +38,45 @@ std::shared_ptr<GraspDetector> ggcnn(const std::string& yaml) {
   return d;
 }
 
+// What the simulated SR300 sees of `world` from T_base_camera (ray cast, imperfections on).
+DepthFrame render_frame(sim::BulletWorld& world, const Eigen::Isometry3d& T_base_camera) {
+  DepthFrame f;
+  f.T_base_camera = T_base_camera;
+  f.intrinsics = sr300_intrinsics(640, 480);
+  sim::DepthRendererOptions ro;
+  ro.backend = "raycast";
+  sim::RenderMeshCache cache;
+  const sim::RenderedDepth clean = sim::make_depth_renderer(ro)->render(
+      sim::collect_render_scene(world, cache), f.intrinsics, f.T_base_camera);
+  f.image = sim::apply_sr300_model(clean, f.intrinsics, sim::Sr300Options{}, 5, 0);
+  return f;
+}
+
+// The wrist camera's start pose: 400 mm up, tilted 14 degrees.
+Eigen::Isometry3d start_view() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI + 0.2443, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.45, -0.037, 0.40);
+  return T;
+}
+
 struct BallView {
   DepthFrame frame;
   Eigen::Vector3d centre_m;
 };
 
-// The household ball 130 mm to the side of the wrist camera's view axis, 400 mm up,
-// the camera tilted 14 degrees as at the scenarios' start pose.
-BallView ball_view() {
+// The household ball on the table, seen from T_base_camera; by default 130 mm to the
+// side of the wrist camera's view axis at the start pose.
+BallView ball_view(const std::optional<Eigen::Isometry3d>& T_base_camera = std::nullopt) {
   sim::BulletWorld world;
-  const sim::ObjectSpec ball =
-      sim::load_object_manifest(sim::default_objects_dir() / "household.yaml").get("ball");
   BallView v;
   v.centre_m = Eigen::Vector3d(0.45, 0.09, world.table_top_z_m() + 0.033);
   Eigen::Isometry3d T_base_ball = Eigen::Isometry3d::Identity();
   T_base_ball.translation() = v.centre_m;
-  world.add_object(ball, T_base_ball);
-  v.frame.T_base_camera = Eigen::Isometry3d::Identity();
-  v.frame.T_base_camera.linear() =
-      Eigen::AngleAxisd(M_PI + 0.2443, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  v.frame.T_base_camera.translation() = Eigen::Vector3d(0.45, -0.037, 0.40);
-  v.frame.intrinsics = sr300_intrinsics(640, 480);
-  sim::DepthRendererOptions ro;
-  ro.backend = "raycast";
-  const auto renderer = sim::make_depth_renderer(ro);
-  sim::RenderMeshCache cache;
-  const sim::RenderedDepth clean = renderer->render(sim::collect_render_scene(world, cache),
-                                                    v.frame.intrinsics, v.frame.T_base_camera);
-  v.frame.image = sim::apply_sr300_model(clean, v.frame.intrinsics, sim::Sr300Options{}, 5, 0);
+  world.add_object(
+      sim::load_object_manifest(sim::default_objects_dir() / "household.yaml").get("ball"),
+      T_base_ball);
+  v.frame = render_frame(world, T_base_camera.value_or(start_view()));
   return v;
 }
 
@@ -90,6 +104,30 @@ TEST(DetectorCentring, PutsTheBestGraspOnABallWithinMillimetresOfItsCentre) {
   EXPECT_DOUBLE_EQ(centred.angle_rad, raw.angle_rad);
 }
 
+// The ball seen from 350 mm at 70 degrees off the vertical: a pose the right way up,
+// but not a camera looking down at a table (the guard is at 60 degrees), so centring
+// stays out of it.
+TEST(DetectorCentring, LeavesAFrameNotLookingDownAsTheNetworkSawIt) {
+  const double tilt = 70.0 * M_PI / 180.0;
+  const Eigen::Vector3d z(0.0, std::sin(tilt), -std::cos(tilt));  // optical axis
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
+  T_base_camera.linear().col(0) = x;
+  T_base_camera.linear().col(1) = z.cross(x);
+  T_base_camera.linear().col(2) = z;
+  const Eigen::Vector3d ball_m = ball_view().centre_m;
+  T_base_camera.translation() = ball_m - 0.35 * z;
+  const BallView v = ball_view(T_base_camera);
+  const Detection off = ggcnn("{centre_on_depth: false}")->detect(v.frame);
+  const Detection on = ggcnn("{}")->detect(v.frame);
+  ASSERT_EQ(on.image_grasps.size(), off.image_grasps.size());
+  for (std::size_t i = 0; i < on.image_grasps.size(); ++i) {
+    EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);
+    EXPECT_EQ(on.image_grasps[i].v_px, off.image_grasps[i].v_px);
+    EXPECT_EQ(on.world_grasps[i].position_m, off.world_grasps[i].position_m);
+  }
+}
+
 TEST(DetectorCentring, LeavesAFrameWithoutAPoseAsTheNetworkSawIt) {
   BallView v = ball_view();
   v.frame.T_base_camera = Eigen::Isometry3d::Identity();
@@ -112,17 +150,10 @@ TEST(DetectorCentring, PutsGraspsTooWideForTheFingersLast) {
   world.add_object(test::box({0.12, 0.12, 0.04}), T);
   T.translation() = Eigen::Vector3d(0.50, 0.07, table_z + 0.02);
   world.add_object(test::box({0.03, 0.05, 0.04}), T);
-  DepthFrame frame;
-  frame.T_base_camera = Eigen::Isometry3d::Identity();
-  frame.T_base_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
-  frame.T_base_camera.translation() = Eigen::Vector3d(0.45, 0.0, table_z + 0.40);
-  frame.intrinsics = sr300_intrinsics(640, 480);
-  sim::DepthRendererOptions ro;
-  ro.backend = "raycast";
-  sim::RenderMeshCache cache;
-  const sim::RenderedDepth clean = sim::make_depth_renderer(ro)->render(
-      sim::collect_render_scene(world, cache), frame.intrinsics, frame.T_base_camera);
-  frame.image = sim::apply_sr300_model(clean, frame.intrinsics, sim::Sr300Options{}, 5, 0);
+  Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
+  T_base_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  T_base_camera.translation() = Eigen::Vector3d(0.45, 0.0, table_z + 0.40);
+  const DepthFrame frame = render_frame(world, T_base_camera);
   auto on_slab = [](const WorldGrasp& g) {
     return std::abs(g.position_m.x() - 0.42) < 0.05 && std::abs(g.position_m.y() + 0.03) < 0.05;
   };
