@@ -104,6 +104,18 @@ TEST(DetectorCentring, PutsTheBestGraspOnABallWithinMillimetresOfItsCentre) {
   EXPECT_DOUBLE_EQ(centred.angle_rad, raw.angle_rad);
 }
 
+// The default detector gives exactly the grasps of one without centring.
+void expect_centring_leaves_alone(const DepthFrame& frame) {
+  const Detection off = ggcnn("{centre_on_depth: false}")->detect(frame);
+  const Detection on = ggcnn("{}")->detect(frame);
+  ASSERT_EQ(on.image_grasps.size(), off.image_grasps.size());
+  for (std::size_t i = 0; i < on.image_grasps.size(); ++i) {
+    EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);
+    EXPECT_EQ(on.image_grasps[i].v_px, off.image_grasps[i].v_px);
+    EXPECT_EQ(on.world_grasps[i].position_m, off.world_grasps[i].position_m);
+  }
+}
+
 // The ball seen from 350 mm at 70 degrees off the vertical: a pose the right way up,
 // but not a camera looking down at a table (the guard is at 60 degrees), so centring
 // stays out of it.
@@ -118,26 +130,13 @@ TEST(DetectorCentring, LeavesAFrameNotLookingDownAsTheNetworkSawIt) {
   const Eigen::Vector3d ball_m = ball_view().centre_m;
   T_base_camera.translation() = ball_m - 0.35 * z;
   const BallView v = ball_view(T_base_camera);
-  const Detection off = ggcnn("{centre_on_depth: false}")->detect(v.frame);
-  const Detection on = ggcnn("{}")->detect(v.frame);
-  ASSERT_EQ(on.image_grasps.size(), off.image_grasps.size());
-  for (std::size_t i = 0; i < on.image_grasps.size(); ++i) {
-    EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);
-    EXPECT_EQ(on.image_grasps[i].v_px, off.image_grasps[i].v_px);
-    EXPECT_EQ(on.world_grasps[i].position_m, off.world_grasps[i].position_m);
-  }
+  expect_centring_leaves_alone(v.frame);
 }
 
 TEST(DetectorCentring, LeavesAFrameWithoutAPoseAsTheNetworkSawIt) {
   BallView v = ball_view();
   v.frame.T_base_camera = Eigen::Isometry3d::Identity();
-  const Detection off = ggcnn("{centre_on_depth: false}")->detect(v.frame);
-  const Detection on = ggcnn("{}")->detect(v.frame);
-  ASSERT_EQ(on.image_grasps.size(), off.image_grasps.size());
-  for (std::size_t i = 0; i < on.image_grasps.size(); ++i) {
-    EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);
-    EXPECT_EQ(on.image_grasps[i].v_px, off.image_grasps[i].v_px);
-  }
+  expect_centring_leaves_alone(v.frame);
 }
 
 // A 120 mm slab beside a 30 mm block, seen from straight above: every grasp on the slab
