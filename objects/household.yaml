@@ -4,6 +4,11 @@
 # cable) are rigid stand-ins. no_depth_return marks what the paper calls perceptually
 # challenging for the SR300 (black clamp, black screwdriver handle; a part may override
 # its object's flag, as the screwdriver's metal shaft does).
+# Held to the paper's result: its household set failed at most 10 of 120 static
+# attempts (Sec. VI-A), so its clamp and screwdriver were graspable.
+#  - The black parts return depth on part of their surface: 0.5 of their pixels return
+#    none (an assumption; 0.5 and 0.7 gave 28 and 25 of these 40 attempts, full
+#    dropout 4 of 40, none 29 of 40).
 # Object frame: origin near the centre, lying on the table in its natural pose.
 set: household
 description: "12 household objects of varying size, shape and difficulty (GG-CNN Sec. V-B)"
@@ -25,7 +30,7 @@ objects:
     mass_kg: 0.08
     friction: 0.8
     scale: 1.0
-    no_depth_return: true        # black handle
+    no_depth_return: 0.5         # black handle: half its pixels return no depth
     parts:
       - cylinder: {radius_m: 0.014, height_m: 0.090}
         xyz_m: [-0.050, 0, 0]
@@ -64,7 +69,7 @@ objects:
     mass_kg: 0.06
     friction: 0.8
     scale: 1.0
-    no_depth_return: true        # black plastic
+    no_depth_return: 0.5         # black plastic: half its pixels return no depth
     parts:
       - box: {size_m: [0.080, 0.012, 0.020]}
         xyz_m: [-0.010, 0.012, 0]

@@ -27,11 +27,11 @@ inline Eigen::Isometry3d looking_down(double height_m, double x = 0.45, double y
   return camera_pose({x, y, height_m}, {0, 0, -1}, {0, -1, 0});
 }
 
-inline ObjectSpec box_spec(const Eigen::Vector3d& size_m, bool no_return = false) {
+inline ObjectSpec box_spec(const Eigen::Vector3d& size_m, double no_return_fraction = 0.0) {
   ObjectSpec s;
   s.name = "test_box";
   s.set = "test";
-  s.no_depth_return = no_return;
+  s.no_return_fraction = no_return_fraction;
   ShapePart part;
   part.kind = ShapePart::Kind::box;
   part.size_m = size_m;

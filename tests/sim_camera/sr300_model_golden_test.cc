@@ -29,7 +29,7 @@ RenderedDepth synthetic_clean() {
       if (u > 500 && u < 560 && v > 40 && v < 90) z = 0.12f;  // under the minimum range
       if ((u * 7 + v * 13) % 997 == 0) z = std::numeric_limits<float>::quiet_NaN();  // holes
       if (u > 20 && u < 60 && v > 400 && v < 460)
-        r.no_return[static_cast<std::size_t>(v) * 640 + u] = 1;
+        r.no_return[static_cast<std::size_t>(v) * 640 + u] = kNoReturnAll;
       r.depth.at(v, u) = z;
     }
   }

@@ -23,10 +23,11 @@ std::unique_ptr<DepthRenderer> raycast() {
 }
 
 // A 10 x 10 x h box on the table under a camera looking down from 0.5 m.
-RenderedDepth box_view(DepthRenderer& r, double box_height_m, bool no_return = false,
+RenderedDepth box_view(DepthRenderer& r, double box_height_m, double no_return_fraction = 0.0,
                        double camera_height_m = 0.5) {
   BulletWorld world;
-  world.add_object(box_spec({0.1, 0.1, box_height_m}, no_return), at(0.45, 0.0, box_height_m / 2));
+  world.add_object(box_spec({0.1, 0.1, box_height_m}, no_return_fraction),
+                   at(0.45, 0.0, box_height_m / 2));
   RenderMeshCache cache;
   return r.render(collect_render_scene(world, cache), sr300_intrinsics(),
                   test::looking_down(camera_height_m));
@@ -56,7 +57,7 @@ TEST(Sr300, NothingValidCloserThan150mm) {
   const CameraIntrinsics k = sr300_intrinsics();
   const Sr300Options o = Sr300Options::ideal();
   // Box top 0.12 m from the camera (camera 0.2 m above the table, box 0.08 m tall).
-  const RenderedDepth clean = box_view(*r, 0.08, false, 0.2);
+  const RenderedDepth clean = box_view(*r, 0.08, 0.0, 0.2);
   EXPECT_NEAR(clean.depth.at(static_cast<int>(k.cy), static_cast<int>(k.cx)), 0.12, 1e-4);
   const DepthImage d = apply_sr300_model(clean, k, o, 1, 0);
   int valid_close = 0, valid = 0;
@@ -167,7 +168,7 @@ TEST(Sr300, NoiseGrowsWithDistanceAsDocumented) {
 TEST(Sr300, NoDepthReturnObjectGivesNaN) {
   auto r = raycast();
   const CameraIntrinsics k = sr300_intrinsics();
-  const RenderedDepth clean = box_view(*r, 0.05, true);
+  const RenderedDepth clean = box_view(*r, 0.05, 1.0);
   const DepthImage d = apply_sr300_model(clean, k, Sr300Options::ideal(), 1, 0);
   EXPECT_TRUE(std::isnan(d.at(static_cast<int>(k.cy), static_cast<int>(k.cx))));
   EXPECT_NEAR(d.at(10, 10), 0.5, 1e-4);
@@ -179,22 +180,73 @@ TEST(Sr300, NoDepthReturnObjectGivesNaN) {
 TEST(Sr300, NoDepthReturnObjectGivesNaNWithEgl) {
   GGTWIN_RENDERER_OR_SKIP(egl, "egl");
   const CameraIntrinsics k = sr300_intrinsics();
-  const DepthImage d =
-      apply_sr300_model(box_view(*egl, 0.05, true), k, Sr300Options::ideal(), 1, 0);
+  const DepthImage d = apply_sr300_model(box_view(*egl, 0.05, 1.0), k, Sr300Options::ideal(), 1, 0);
   EXPECT_TRUE(std::isnan(d.at(static_cast<int>(k.cy), static_cast<int>(k.cx))));
   EXPECT_NEAR(d.at(10, 10), 0.5, 1e-4);
   const double area = std::pow(k.fx * 0.1 / 0.45, 2);
   EXPECT_NEAR(count_nan(d), area, 0.05 * area);
 }
 
+// A surface that returns depth on part of its pixels: about that fraction of the box
+// drops, in whole cells of no_return_cell_px, differently each frame and the same
+// again for the same seed and frame.
+void expect_a_partial_surface_drops_its_fraction_in_patches(DepthRenderer& r) {
+  const CameraIntrinsics k = sr300_intrinsics();
+  const RenderedDepth clean = box_view(r, 0.05, 0.4);
+  const double area = std::pow(k.fx * 0.1 / 0.45, 2);
+  Sr300Options o = Sr300Options::ideal();
+  const DepthImage a = apply_sr300_model(clean, k, o, 7, 0);
+  EXPECT_NEAR(count_nan(a), 0.4 * area, 0.1 * area);
+  EXPECT_NEAR(a.at(10, 10), 0.5, 1e-4);  // the table returns depth
+  const DepthImage again = apply_sr300_model(clean, k, o, 7, 0);
+  const DepthImage next = apply_sr300_model(clean, k, o, 7, 1);
+  int same = 0, differ = 0;
+  for (std::size_t i = 0; i < a.depth_m.size(); ++i) {
+    same += std::isnan(a.depth_m[i]) == std::isnan(again.depth_m[i]) ? 1 : 0;
+    differ += std::isnan(a.depth_m[i]) != std::isnan(next.depth_m[i]) ? 1 : 0;
+  }
+  EXPECT_EQ(same, static_cast<int>(a.depth_m.size()));
+  EXPECT_GT(differ, 0.2 * area);
+  // Patches: inside the box, a dropped pixel's cell-mates are dropped too.
+  const int c = o.no_return_cell_px;
+  const int u0 = static_cast<int>(k.cx) / c * c, v0 = static_cast<int>(k.cy) / c * c;
+  for (int cv = -4; cv < 4; ++cv) {
+    for (int cu = -4; cu < 4; ++cu) {
+      const int v = v0 + cv * c, u = u0 + cu * c;
+      for (int i = 0; i < c * c; ++i)
+        EXPECT_EQ(std::isnan(a.at(v, u)), std::isnan(a.at(v + i / c, u + i % c)))
+            << "cell at (" << u << ", " << v << ")";
+    }
+  }
+}
+
+TEST(Sr300, APartialNoReturnSurfaceDropsItsFractionInPatches) {
+  auto r = raycast();
+  expect_a_partial_surface_drops_its_fraction_in_patches(*r);
+}
+
+TEST(Sr300, APartialNoReturnSurfaceDropsItsFractionInPatchesWithEgl) {
+  GGTWIN_RENDERER_OR_SKIP(egl, "egl");
+  expect_a_partial_surface_drops_its_fraction_in_patches(*egl);
+}
+
+TEST(RenderMesh, NoReturnLevelsKeepEveryFractionAboveZeroDropping) {
+  EXPECT_EQ(no_return_level(0.0), 0);
+  EXPECT_EQ(no_return_level(-1.0), 0);
+  EXPECT_EQ(no_return_level(0.0001), 1);
+  EXPECT_EQ(no_return_level(0.5), 128);
+  EXPECT_EQ(no_return_level(0.9999), kNoReturnAll - 1);
+  EXPECT_EQ(no_return_level(1.0), kNoReturnAll);
+}
+
 // Two 5 x 10 cm boxes side by side in one object: the one at -x flagged black (the
 // object's flag), the one at +x overriding it (a screwdriver's metal shaft).
 void expect_only_the_black_part_vanishes(DepthRenderer& r) {
-  ObjectSpec o = box_spec({0.05, 0.1, 0.04}, true);
+  ObjectSpec o = box_spec({0.05, 0.1, 0.04}, 1.0);
   o.parts[0].T_object_part.translation() = Eigen::Vector3d(-0.03, 0, 0);
   ShapePart shaft = o.parts[0];
   shaft.T_object_part.translation() = Eigen::Vector3d(0.03, 0, 0);
-  shaft.no_depth_return = false;
+  shaft.no_return_fraction = 0.0;
   o.parts.push_back(shaft);
   BulletWorld world;
   world.add_object(o, at(0.45, 0.0, 0.02));

@@ -76,15 +76,36 @@ TEST(Manifest, APartMayOverrideItsObjectsNoDepthReturn) {
       "ok.yaml", {});
   const ObjectSpec& o = m.objects.at(0);
   ASSERT_EQ(o.parts.size(), 5u);  // the cylinder, the ring's four sectors
-  EXPECT_TRUE(o.no_depth_return);
-  EXPECT_FALSE(o.parts[0].no_depth_return.has_value());
-  for (std::size_t i = 1; i < o.parts.size(); ++i) EXPECT_EQ(o.parts[i].no_depth_return, false);
-  // In the world: the object is not wholly invisible, and its parts say which is.
+  EXPECT_EQ(o.no_return_fraction, 1.0);
+  EXPECT_FALSE(o.parts[0].no_return_fraction.has_value());
+  for (std::size_t i = 1; i < o.parts.size(); ++i) EXPECT_EQ(o.parts[i].no_return_fraction, 0.0);
+  // In the world: the parts say which of them returns depth.
   BulletWorld world;
   world.add_object(o, Eigen::Isometry3d::Identity());
   const SimObject seen = world.objects().at(0);
-  EXPECT_FALSE(seen.no_depth_return);
-  EXPECT_EQ(seen.part_no_depth_return, (std::vector<bool>{true, false, false, false, false}));
+  EXPECT_EQ(seen.part_no_return_fraction, (std::vector<double>{1, 0, 0, 0, 0}));
+}
+
+TEST(Manifest, NoDepthReturnMayBeAFractionOfThePixels) {
+  auto manifest = [](const std::string& value) {
+    return parse_object_manifest(
+        "set: test\nobjects:\n  - name: clamp\n    mass_kg: 0.1\n"
+        "    no_depth_return: " +
+            value + "\n    parts:\n      - sphere: {radius_m: 0.01}\n",
+        "f.yaml", {});
+  };
+  EXPECT_EQ(manifest("0.35").objects.at(0).no_return_fraction, 0.35);
+  EXPECT_EQ(manifest("1").objects.at(0).no_return_fraction, 1.0);
+  EXPECT_EQ(manifest("false").objects.at(0).no_return_fraction, 0.0);
+  for (const std::string bad : {"1.5", "-0.2", "maybe"}) {
+    try {
+      (void)manifest(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("f.yaml:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("no_depth_return"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(MeshErrors, MalformedObjNamesFileAndLine) {

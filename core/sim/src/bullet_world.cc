@@ -61,7 +61,7 @@ struct BulletWorld::Bullet {
 struct BulletWorld::Body {
   int id = -1;
   std::string name;
-  bool no_depth_return = false;
+  double no_return_fraction = 0.0;
   std::unique_ptr<ObjectShape> shape;
   std::unique_ptr<btDefaultMotionState> motion;
   std::unique_ptr<btRigidBody> rigid;
@@ -237,10 +237,11 @@ std::vector<SimObject> BulletWorld::objects() const {
     SimObject o;
     o.id = id;
     o.name = b->name;
-    o.no_depth_return = b->no_depth_return;
-    const std::vector<bool>& parts = b->shape->child_no_depth_return;
-    if (std::find(parts.begin(), parts.end(), !b->no_depth_return) != parts.end())
-      o.part_no_depth_return = parts;
+    o.no_return_fraction = b->no_return_fraction;
+    const std::vector<double>& parts = b->shape->child_no_return_fraction;
+    if (std::any_of(parts.begin(), parts.end(),
+                    [&](double f) { return f != b->no_return_fraction; }))
+      o.part_no_return_fraction = parts;
     o.body = b->rigid.get();
     o.T_base_object = to_eigen(b->rigid->getWorldTransform() * b->shape->T_object_com.inverse());
     out.push_back(o);
@@ -259,8 +260,12 @@ int BulletWorld::add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_b
   b->id = next_object_id_;
   b->name = spec.name;
   b->shape = build_object_shape(spec);
-  const std::vector<bool>& parts = b->shape->child_no_depth_return;
-  b->no_depth_return = std::all_of(parts.begin(), parts.end(), [](bool f) { return f; });
+  // The body's own fraction is its parts' where they agree, else the object's (and the
+  // parts carry theirs).
+  const std::vector<double>& parts = b->shape->child_no_return_fraction;
+  const bool agree =
+      std::adjacent_find(parts.begin(), parts.end(), std::not_equal_to<>()) == parts.end();
+  b->no_return_fraction = agree && !parts.empty() ? parts.front() : spec.no_return_fraction;
   const btTransform T_com = to_bt(T_base_object) * b->shape->T_object_com;
   b->motion = std::make_unique<btDefaultMotionState>(T_com);
   btRigidBody::btRigidBodyConstructionInfo ci(s(spec.mass_kg), b->motion.get(),

@@ -1,5 +1,6 @@
 #include "ggtwin/sim/object_manifest.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -102,14 +103,30 @@ void add_chain(const Params& c, const Eigen::Isometry3d& T, std::vector<ShapePar
 
 void add_shape_part(const Params& p, std::vector<ShapePart>& out);
 
+// no_depth_return: true (no pixel of the surface returns depth), false (all do), or
+// the fraction in [0, 1] of its pixels that return none.
+std::optional<double> read_no_return(const Params& p) {
+  const ParamNodePtr n = p.node()->find("no_depth_return");
+  if (!n) return std::nullopt;
+  const auto numeric = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '-' || c == '+';
+  };
+  if (n->kind == ParamNode::Kind::scalar && !n->scalar.empty() && numeric(n->scalar.front())) {
+    const double f = n->as_double();
+    if (!(f >= 0.0 && f <= 1.0))
+      n->fail("no_depth_return must be true, false or a fraction in [0, 1]");
+    return f;
+  }
+  return n->as_bool() ? 1.0 : 0.0;
+}
+
 // One manifest part (which may expand into several convex parts: rings, chains), with
 // its optional no_depth_return override applied to each.
 void add_part(const Params& p, std::vector<ShapePart>& out) {
   const std::size_t first = out.size();
-  std::optional<bool> no_return;
-  if (p.has("no_depth_return")) no_return = p.get_bool("no_depth_return", false);
+  const std::optional<double> no_return = read_no_return(p);
   add_shape_part(p, out);
-  for (std::size_t i = first; i < out.size(); ++i) out[i].no_depth_return = no_return;
+  for (std::size_t i = first; i < out.size(); ++i) out[i].no_return_fraction = no_return;
 }
 
 void add_shape_part(const Params& p, std::vector<ShapePart>& out) {
@@ -216,7 +233,7 @@ ObjectSpec parse_object_spec(const Params& e, const std::string& set) {
     e.fail("restitution", "restitution must be in [0, 1]");
   o.scale = e.get_double("scale", 1.0);
   if (!(o.scale > 0.0)) e.fail("scale", "scale must be positive");
-  o.no_depth_return = e.get_bool("no_depth_return", false);
+  o.no_return_fraction = read_no_return(e).value_or(0.0);
   const ParamNodePtr parts = e.node()->find("parts");
   if (!parts) e.fail("parts", "missing required key 'parts' (a list of shapes)");
   parts->used = true;

@@ -66,7 +66,7 @@ std::unique_ptr<ObjectShape> build_object_shape(const ObjectSpec& spec) {
     double volume_m3;
   };
   std::vector<Child> children;
-  bool part_no_return = spec.no_depth_return;
+  double part_no_return = spec.no_return_fraction;
   auto add = [&](std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& T_part,
                  double volume, const btVector3& centroid = btVector3(0, 0, 0)) {
     Eigen::Isometry3d T = T_part;
@@ -74,10 +74,10 @@ std::unique_ptr<ObjectShape> build_object_shape(const ObjectSpec& spec) {
     children.push_back(
         {shape.get(), to_bt(T) * btTransform(btQuaternion::getIdentity(), centroid), volume});
     out->children.push_back(std::move(shape));
-    out->child_no_depth_return.push_back(part_no_return);
+    out->child_no_return_fraction.push_back(part_no_return);
   };
   for (const ShapePart& p : spec.parts) {
-    part_no_return = p.no_depth_return.value_or(spec.no_depth_return);
+    part_no_return = p.no_return_fraction.value_or(spec.no_return_fraction);
     switch (p.kind) {
       case ShapePart::Kind::box: {
         const Eigen::Vector3d h = 0.5 * k * p.size_m;

@@ -3,7 +3,7 @@
 // (llvmpipe on a machine without a GPU), else any EGL device. The context is made
 // current with no surface; depth goes to an FBO with a GL_DEPTH_COMPONENT32F
 // renderbuffer (reversed-Z, infinite far plane: depth = near / z, so float precision
-// is relative and uniform), a GL_R8UI colour attachment marks no-return surfaces.
+// is relative and uniform), a GL_R8UI colour attachment holds each pixel's no-return level.
 #define EGL_EGLEXT_PROTOTYPES 0
 #define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>
@@ -195,8 +195,8 @@ class EglRenderer final : public DepthRenderer {
       used.insert(inst.mesh_key);
       const Eigen::Matrix4f mvp = (PV * inst.T_base_mesh.matrix()).cast<float>();
       glUniformMatrix4fv(mvp_loc_, 1, GL_FALSE, mvp.data());  // Eigen: column-major
-      glUniform1ui(flag_loc_, inst.no_depth_return ? 1u : 0u);
-      any_flag = any_flag || inst.no_depth_return;
+      glUniform1ui(flag_loc_, inst.no_return_level);
+      any_flag = any_flag || inst.no_return_level != 0;
       const bool cull = options_.cull_back_faces && inst.mesh->closed_outward;
       if (cull != culling) {
         culling = cull;

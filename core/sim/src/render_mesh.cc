@@ -6,6 +6,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <LinearMath/btConvexHullComputer.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -284,11 +285,11 @@ void RenderMeshCache::prune_unused() {
 
 std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMeshCache& cache,
                                                  bool include_robot_links) {
-  std::map<const btCollisionObject*, bool> no_return;
-  std::map<const btCollisionObject*, std::vector<bool>> part_no_return;
+  std::map<const btCollisionObject*, double> no_return;
+  std::map<const btCollisionObject*, std::vector<double>> part_no_return;
   for (const SimObject& o : world.objects()) {
-    if (o.no_depth_return) no_return[o.body] = true;
-    if (!o.part_no_depth_return.empty()) part_no_return[o.body] = o.part_no_depth_return;
+    if (o.no_return_fraction > 0.0) no_return[o.body] = o.no_return_fraction;
+    if (!o.part_no_return_fraction.empty()) part_no_return[o.body] = o.part_no_return_fraction;
   }
   std::vector<RenderInstance> out;
   const btCollisionObjectArray& objs = world.dynamics().getCollisionObjectArray();
@@ -299,30 +300,39 @@ std::vector<RenderInstance> collect_render_scene(PhysicsWorld& world, RenderMesh
     if (!shape) continue;
     if (!include_robot_links && btMultiBodyLinkCollider::upcast(body) != nullptr) continue;
     const Eigen::Isometry3d T_base_body = to_eigen(body->getWorldTransform());
-    auto add = [&](const btCollisionShape& s, const Eigen::Isometry3d& T_base_mesh, bool flag) {
+    auto add = [&](const btCollisionShape& s, const Eigen::Isometry3d& T_base_mesh,
+                   double no_return_fraction) {
       RenderInstance inst;
       inst.mesh = cache.get(s, &inst.mesh_key);
       if (inst.mesh->triangles.empty()) return;
       inst.T_base_mesh = T_base_mesh;
-      inst.no_depth_return = flag;
+      inst.no_return_level = no_return_level(no_return_fraction);
       inst.body = body;
       out.push_back(std::move(inst));
     };
     const auto parts = part_no_return.find(body);
     if (parts != part_no_return.end() && shape->isCompound()) {
-      // Some parts return depth and some do not: one instance per part.
+      // The parts return depth differently: one instance per part.
       const auto& c = static_cast<const btCompoundShape&>(*shape);
       for (int k = 0; k < c.getNumChildShapes(); ++k) {
         const auto part = static_cast<std::size_t>(k);
         add(*c.getChildShape(k), T_base_body * to_eigen(c.getChildTransform(k)),
-            part < parts->second.size() && parts->second[part]);
+            part < parts->second.size() ? parts->second[part] : 0.0);
       }
     } else {
-      add(*shape, T_base_body, no_return.count(body) > 0);
+      const auto it = no_return.find(body);
+      add(*shape, T_base_body, it != no_return.end() ? it->second : 0.0);
     }
   }
   cache.prune_unused();
   return out;
+}
+
+std::uint8_t no_return_level(double fraction) {
+  if (!(fraction > 0.0)) return 0;
+  if (fraction >= 1.0) return kNoReturnAll;
+  const double level = std::clamp(std::round(fraction * kNoReturnAll), 1.0, kNoReturnAll - 1.0);
+  return static_cast<std::uint8_t>(level);
 }
 
 std::size_t triangle_count(const std::vector<RenderInstance>& scene) {

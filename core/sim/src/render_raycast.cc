@@ -71,7 +71,7 @@ class RaycastRenderer final : public DepthRenderer {
       t.object = std::make_unique<btCollisionObject>();
       t.object->setCollisionShape(ms.shape.get());
       t.object->setWorldTransform(to_bt(inst.T_base_mesh));
-      t.object->setUserIndex(inst.no_depth_return ? 1 : 0);
+      t.object->setUserIndex(inst.no_return_level);
       ms.shape->getAabb(t.object->getWorldTransform(), t.lo, t.hi);
       targets.push_back(std::move(t));
     }

@@ -159,6 +159,7 @@ Sr300Options Sr300Options::from_params(const Params& p) {
   o.edge_invalidation = p.get_bool("edge_invalidation", o.edge_invalidation);
   o.edge_threshold_m = p.get_double("edge_threshold_m", o.edge_threshold_m);
   o.edge_width_px = static_cast<int>(p.get_int("edge_width_px", o.edge_width_px));
+  o.no_return_cell_px = static_cast<int>(p.get_int("no_return_cell_px", o.no_return_cell_px));
   o.projector_shadow = p.get_bool("projector_shadow", o.projector_shadow);
   o.emitter_baseline_m = p.get_double("emitter_baseline_m", o.emitter_baseline_m);
   o.drop_probability = p.get_double("drop_probability", o.drop_probability);
@@ -173,6 +174,8 @@ Sr300Options Sr300Options::from_params(const Params& p) {
   if (!(o.depth_unit_m >= 0.0)) p.fail("depth_unit_m", "must be >= 0 (0: no quantisation)");
   if (!(o.edge_threshold_m > 0.0)) p.fail("edge_threshold_m", "must be positive");
   if (o.edge_width_px < 1 || o.edge_width_px > 16) p.fail("edge_width_px", "must be in 1..16");
+  if (o.no_return_cell_px < 1 || o.no_return_cell_px > 64)
+    p.fail("no_return_cell_px", "must be in 1..64");
   if (!std::isfinite(o.emitter_baseline_m) || std::abs(o.emitter_baseline_m) > 0.5)
     p.fail("emitter_baseline_m", "must be within +-0.5 m");
   if (!(o.drop_probability >= 0.0 && o.drop_probability <= 1.0))
@@ -235,6 +238,9 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
   pixel.unit = static_cast<float>(o.depth_unit_m);
   pixel.inv_unit = pixel.unit > 0.0f ? 1.0f / pixel.unit : 0.0f;
   const bool has_mask = clean.no_return.size() == N;
+  const std::uint64_t patch_key = frame_key(seed, frame_index, 1);
+  const int cell = std::max(1, o.no_return_cell_px);
+  const std::uint64_t cells_per_row = static_cast<std::uint64_t>((W + cell - 1) / cell);
   // Step 2-3's row pass, chosen once per frame.
   const bool quantise = pixel.unit > 0.0f;
   const FinishRow finish = o.noise && quantise ? pick_finish_row<true, true>(o.avx512)
@@ -279,7 +285,14 @@ DepthImage apply_sr300_model(const RenderedDepth& clean, const CameraIntrinsics&
       }
       if (has_mask) {
         const std::uint8_t* m = clean.no_return.data() + at(v, 0);
-        for (int u = 0; u < W; ++u) bad[u] |= m[u];
+        const std::uint64_t row_key =
+            patch_key + static_cast<std::uint64_t>(v / cell) * cells_per_row;
+        for (int u = 0; u < W; ++u) {
+          if (m[u] == 0) continue;
+          // A partial surface's patch drops with probability level / 255.
+          const std::uint64_t h = splitmix64(row_key + static_cast<std::uint64_t>(u / cell));
+          bad[u] |= static_cast<std::uint8_t>(m[u] == kNoReturnAll || (h >> 8) % 255 < m[u]);
+        }
       }
       // 2.-3. Range, no return, noise, quantisation.
       float* dst = out.depth_m.data() + at(v, 0);

@@ -9,6 +9,8 @@
 //       mass_kg: 0.25             # required
 //       friction: 0.8             # optional: friction, rolling_friction_m,
 //       scale: 1.0                #   restitution, scale, no_depth_return
+//       no_depth_return: 0.5      # black/reflective: true (no pixel returns depth),
+//                                 #   false (default) or the fraction that returns none
 //       parts:                    # each part: one shape key, optional xyz_m / rpy_rad,
 //                                 #   optional no_depth_return (overrides the object's)
 //         - cylinder: {radius_m: 0.04, height_m: 0.1}

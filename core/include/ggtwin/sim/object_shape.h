@@ -18,9 +18,9 @@ struct ObjectShape {
   btTransform T_object_com;        // the COM/principal frame in the object frame
   btVector3 inertia_kgm2;          // principal moments for spec.mass_kg
   double bounding_radius_m = 0.0;  // about the object origin
-  // Per compound child: whether the depth camera sees nothing there (the part's
-  // no_depth_return, else the object's).
-  std::vector<bool> child_no_depth_return;
+  // Per compound child: the fraction of its pixels that return no depth (the part's
+  // no_return_fraction, else the object's).
+  std::vector<double> child_no_return_fraction;
 };
 
 // Convex margin of every child shape (Bullet's default 4 cm is far too big for

@@ -28,9 +28,9 @@ struct ShapePart {
   int max_hulls = 16;
   double concavity_m = 0.01;
   Eigen::Isometry3d T_object_part = Eigen::Isometry3d::Identity();
-  // Overrides the object's no_depth_return for this part (e.g. a black handle on a
-  // metal shaft: only the handle is invisible to the depth camera).
-  std::optional<bool> no_depth_return;
+  // Overrides the object's no_return_fraction for this part (e.g. a black handle on a
+  // metal shaft: only the handle is hard for the depth camera to see).
+  std::optional<double> no_return_fraction;
 };
 
 struct ObjectSpec {
@@ -40,8 +40,10 @@ struct ObjectSpec {
   double friction = 0.8;             // Coulomb coefficient (Bullet combines by product)
   double rolling_friction = 0.0005;  // m; stops spheres rolling forever
   double restitution = 0.0;
-  double scale = 1.0;            // uniform scale applied to every part (and mesh)
-  bool no_depth_return = false;  // black/reflective: no depth there (parts may override)
+  double scale = 1.0;  // uniform scale applied to every part (and mesh)
+  // Black/reflective surfaces: the fraction of their pixels that return no depth (0:
+  // all return, 1: none do; the manifest's no_depth_return). Parts may override.
+  double no_return_fraction = 0.0;
   std::vector<ShapePart> parts;  // at least one
   std::string source;            // "file:line:column" of the manifest entry
 };

@@ -29,10 +29,11 @@ struct SimObject {
   int id = -1;
   std::string name;  // manifest name, e.g. "mug"
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
-  bool no_depth_return = false;  // black/reflective: the depth camera sees nothing
-  // Per child of the body's compound shape, where only some parts return no depth
-  // (empty when every part is as no_depth_return says).
-  std::vector<bool> part_no_depth_return;
+  // Black/reflective: the fraction of the surface's pixels that return no depth.
+  double no_return_fraction = 0.0;
+  // Per child of the body's compound shape, where the parts differ (empty when every
+  // part is as no_return_fraction says).
+  std::vector<double> part_no_return_fraction;
   const btCollisionObject* body = nullptr;  // its Bullet body (a btRigidBody)
 };
 

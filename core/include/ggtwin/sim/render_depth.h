@@ -22,8 +22,9 @@
 namespace ggtwin::sim {
 
 struct RenderedDepth {
-  DepthImage depth;                     // metres along z; NaN = nothing hit
-  std::vector<std::uint8_t> no_return;  // 1 where the visible surface returns no depth
+  DepthImage depth;  // metres along z; NaN = nothing hit
+  // The visible surface's no_return_level per pixel (0: it returns depth).
+  std::vector<std::uint8_t> no_return;
 };
 
 class DepthRenderer {

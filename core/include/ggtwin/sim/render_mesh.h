@@ -51,9 +51,17 @@ struct RenderInstance {
   std::uint64_t mesh_key =
       0;  // unique in the process per built mesh: GPU buffers may be cached by it
   Eigen::Isometry3d T_base_mesh = Eigen::Isometry3d::Identity();
-  bool no_depth_return = false;  // black/reflective: the camera sees nothing there
+  // Black/reflective: the share of this surface's pixels that return no depth, as
+  // no_return_level() encodes it (0: all return; kNoReturnAll: none do).
+  std::uint8_t no_return_level = 0;
   const btCollisionObject* body = nullptr;
 };
+
+inline constexpr std::uint8_t kNoReturnAll = 255;
+// A no-return fraction in [0, 1] as the level the renderers write per pixel: the
+// nearest of 255 steps, with any fraction above 0 at least one step (so it still
+// drops pixels) and only 1 itself the level where every pixel drops.
+std::uint8_t no_return_level(double fraction);
 
 // Meshes by shape. A shape pointer that now holds a different shape (freed and reused)
 // is detected by a fingerprint (type, local AABB, child/point count) and rebuilt.

@@ -3,7 +3,10 @@
 //
 // Model (in this order, on the clean depth z along the optical axis):
 //  1. Invalid (NaN): nothing hit; z < min_range_m (paper Sec. V-A1: nothing closer than
-//     150 mm) or z > max_range_m; surfaces flagged no_depth_return (black/reflective);
+//     150 mm) or z > max_range_m; black/reflective surfaces (no_depth_return): all
+//     their pixels where the fraction is 1, else that fraction of them, dropped in
+//     square cells of no_return_cell_px pixels (dark surfaces lose depth in patches)
+//     drawn afresh each frame from a hash of (seed, frame index, cell);
 //     depth discontinuities: a pixel whose 4-neighbour differs by more than
 //     edge_threshold_m (or is empty), dilated to edge_width_px on each side; the
 //     projector's shadow: with the emitter at x = emitter_baseline_m in the camera frame
@@ -41,6 +44,7 @@ struct Sr300Options {
   bool edge_invalidation = true;
   double edge_threshold_m = 0.005;
   int edge_width_px = 1;
+  int no_return_cell_px = 4;  // patch size of a partial no-return surface's dropouts
   bool projector_shadow = true;
   double emitter_baseline_m = 0.02;  // signed: emitter at +x (right) of the depth camera
   double drop_probability = 0.0;     // fault tests: frames lost
@@ -53,7 +57,7 @@ struct Sr300Options {
   static Sr300Options ideal();
   // Reads: imperfections (bool, default true: false = ideal()), min_range_m,
   // max_range_m, noise, noise_sigma_base_m, noise_sigma_quadratic_per_m2, depth_unit_m,
-  // edge_invalidation, edge_threshold_m, edge_width_px, projector_shadow,
+  // edge_invalidation, edge_threshold_m, edge_width_px, no_return_cell_px, projector_shadow,
   // emitter_baseline_m, drop_probability, latency_s, model_threads. Bad values ->
   // ConfigError.
   static Sr300Options from_params(const Params& params);
