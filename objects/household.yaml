@@ -5,10 +5,13 @@
 # challenging for the SR300 (black clamp, black screwdriver handle; a part may override
 # its object's flag, as the screwdriver's metal shaft does).
 # Held to the paper's result: its household set failed at most 10 of 120 static
-# attempts (Sec. VI-A), so its clamp and screwdriver were graspable.
+# attempts (Sec. VI-A), so its clamp, screwdriver and cable were graspable.
 #  - The black parts return depth on part of their surface: 0.5 of their pixels return
 #    none (an assumption; 0.5 and 0.7 gave 28 and 25 of these 40 attempts, full
 #    dropout 4 of 40, none 29 of 40).
+#  - The cable is a loose coil 16 mm high with a free end: the paper's gripper cannot
+#    grasp anything lower than 15 mm (Sec. V-A), so its cable did not lie as one flat
+#    strand.
 # Object frame: origin near the centre, lying on the table in its natural pose.
 set: household
 description: "12 household objects of varying size, shape and difficulty (GG-CNN Sec. V-B)"
@@ -61,6 +64,7 @@ objects:
     mass_kg: 0.046
     friction: 0.6
     rolling_friction_m: 0.002
+    spinning_friction_m: 0.0005  # a point contact: see ObjectSpec::spinning_friction
     scale: 1.0
     no_depth_return: false
     parts:
@@ -109,15 +113,16 @@ objects:
         xyz_m: [-0.020, -0.048, 0]
         rpy_rad: [1.5708, 0, 0]
   - name: cable
-    mass_kg: 0.03
+    mass_kg: 0.05
     friction: 0.9
     scale: 1.0
     no_depth_return: false
     parts:
-      - chain:
+      - ring: {inner_radius_m: 0.030, outer_radius_m: 0.040, height_m: 0.016, segments: 16}
+      - chain:  # the free end
           radius_m: 0.003
-          points_m: [[-0.10, 0.00, 0], [-0.06, 0.04, 0], [-0.02, 0.00, 0], [0.02, -0.04, 0],
-                     [0.06, 0.00, 0], [0.10, 0.04, 0], [0.12, 0.08, 0]]
+          points_m: [[0.040, 0.00, -0.005], [0.07, 0.02, -0.005], [0.10, 0.00, -0.005],
+                     [0.12, 0.03, -0.005]]
   - name: duct_tape
     mass_kg: 0.15
     friction: 0.8
@@ -151,6 +156,7 @@ objects:
     mass_kg: 0.06
     friction: 0.8
     rolling_friction_m: 0.003
+    spinning_friction_m: 0.0005
     scale: 1.0
     no_depth_return: false
     parts:

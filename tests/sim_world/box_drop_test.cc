@@ -1,4 +1,5 @@
 // Box-drop placement, determinism and perturbation of the Bullet world.
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -42,6 +43,26 @@ TEST(Determinism, SameSeedGivesTheSameStateHashAfter2000Steps) {
 
 TEST(Determinism, DifferentSeedGivesADifferentState) {
   EXPECT_NE(hash_after(3, 10), hash_after(4, 10));
+}
+
+// A ball touches the table at a point, where Bullet has no torsional friction unless
+// asked: spun about the vertical it would turn on the spot forever (a box drop left the
+// golf ball doing so, and the world never came to rest).
+TEST(Friction, ABallSpunOnTheTableComesToRest) {
+  BulletWorld world;
+  const ObjectSpec ball = load_object_manifest(objects_dir() / "household.yaml").get("golf_ball");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.45, 0.0, world.table_top_z_m() + 0.0214);
+  world.add_object(ball, T);
+  ASSERT_TRUE(world.settle(1.0));
+  // The body is the world's own; spinning it is what a collision in a drop does.
+  auto* body = const_cast<btRigidBody*>(btRigidBody::upcast(world.objects().front().body));
+  body->activate(true);
+  body->setAngularVelocity(btVector3(0, 0, 5));
+  EXPECT_TRUE(world.settle(3.0)) << "still spinning at " << body->getAngularVelocity().length()
+                                 << " rad/s";
+  EXPECT_NEAR((world.objects().front().T_base_object.translation() - T.translation()).norm(), 0.0,
+              0.005);
 }
 
 TEST(Perturbation, MovesAnObjectByTheAskedTranslationAndRotation) {

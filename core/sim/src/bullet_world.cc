@@ -271,10 +271,12 @@ int BulletWorld::add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_b
   btRigidBody::btRigidBodyConstructionInfo ci(s(spec.mass_kg), b->motion.get(),
                                               b->shape->compound.get(), b->shape->inertia_kgm2);
   ci.m_friction = s(spec.friction);
-  // Against the table (rolling friction 0) Bullet's combination gives rf * table
-  // friction: divide by it so the object's own rolling_friction_m is the effective one.
+  // Against the table (rolling and spinning friction 0) Bullet's combination gives
+  // rf * table friction: divide by it so the object's own values are the effective ones.
   const double table_f = config_.table_friction;
-  ci.m_rollingFriction = s(table_f > 0.0 ? spec.rolling_friction / table_f : spec.rolling_friction);
+  const auto against_table = [&](double f) { return s(table_f > 0.0 ? f / table_f : f); };
+  ci.m_rollingFriction = against_table(spec.rolling_friction);
+  ci.m_spinningFriction = against_table(spec.spinning_friction);
   ci.m_restitution = s(spec.restitution);
   b->rigid = std::make_unique<btRigidBody>(ci);
   // Small objects: continuous collision against tunnelling through the table or fingers.

@@ -228,6 +228,8 @@ ObjectSpec parse_object_spec(const Params& e, const std::string& set) {
   if (!(o.friction >= 0.0 && o.friction <= 5.0)) e.fail("friction", "friction must be in [0, 5]");
   o.rolling_friction = e.get_double("rolling_friction_m", o.rolling_friction);
   if (!(o.rolling_friction >= 0.0)) e.fail("rolling_friction_m", "must be >= 0");
+  o.spinning_friction = e.get_double("spinning_friction_m", o.spinning_friction);
+  if (!(o.spinning_friction >= 0.0)) e.fail("spinning_friction_m", "must be >= 0");
   o.restitution = e.get_double("restitution", o.restitution);
   if (!(o.restitution >= 0.0 && o.restitution <= 1.0))
     e.fail("restitution", "restitution must be in [0, 1]");

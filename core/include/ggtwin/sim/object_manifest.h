@@ -8,7 +8,7 @@
 //     - name: mug                 # lower_snake_case, unique in the set
 //       mass_kg: 0.25             # required
 //       friction: 0.8             # optional: friction, rolling_friction_m,
-//       scale: 1.0                #   restitution, scale, no_depth_return
+//       scale: 1.0                #   spinning_friction_m, restitution, scale
 //       no_depth_return: 0.5      # black/reflective: true (no pixel returns depth),
 //                                 #   false (default) or the fraction that returns none
 //       parts:                    # each part: one shape key, optional xyz_m / rpy_rad,

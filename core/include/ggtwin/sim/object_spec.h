@@ -39,6 +39,10 @@ struct ObjectSpec {
   double mass_kg = 0.1;
   double friction = 0.8;             // Coulomb coefficient (Bullet combines by product)
   double rolling_friction = 0.0005;  // m; stops spheres rolling forever
+  // m; torsional friction about the contact normal. Flat contacts resist turning through
+  // their several contact points; a sphere's single point needs this, or a ball dropped
+  // with spin turns on the spot forever.
+  double spinning_friction = 0.0;
   double restitution = 0.0;
   double scale = 1.0;  // uniform scale applied to every part (and mesh)
   // Black/reflective surfaces: the fraction of their pixels that return no depth (0:
