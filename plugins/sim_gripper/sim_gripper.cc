@@ -1,9 +1,12 @@
 // Gripper "sim_gripper": the KG-2 fingers of the robot sim_arm spawned (found in the
 // world's RobotRegistry by `robot`; configure the arm first). Each finger is a
 // prismatic joint driven by a velocity motor whose impulse per step is force_limit * dt,
-// so a closing finger stalls on an object at the force limit; width = q1 + q2. While
-// closing, the drives hold what they have closed (`non_backdrivable`, as the KG-2's
-// are) and the pads carry torsional friction (`finger_spinning_friction_m`).
+// so a closing finger stalls on an object at the force limit and keeps squeezing at it
+// (the paper's fingers are compliant); width = q1 + q2. The pads carry torsional
+// friction (`finger_spinning_friction_m`). `non_backdrivable: true` adds a ratchet: while
+// closing, neither finger gives back opening it has made. It was the cure for grips the
+// world's solver did not converge at 50 iterations; at 200 the force-limited squeeze
+// alone held more (static household 87 + 81 of 240 against 82 + 69 with the ratchet).
 // Contact and grip force come from the contact manifolds of the finger colliders
 // (the previous physics step).
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -92,7 +95,7 @@ class SimGripper final : public ggtwin::Gripper {
     // let a held cylinder swing about the closing axis and fall out on the lift.
     const double spin = p.get_double("finger_spinning_friction_m", 0.005);
     if (!(spin >= 0.0)) p.fail("finger_spinning_friction_m", "must not be negative");
-    non_backdrivable_ = p.get_bool("non_backdrivable", true);
+    non_backdrivable_ = p.get_bool("non_backdrivable", false);
     for (int k = 0; k < 2; ++k) {
       robot_->set_link_friction(link_[k], friction);
       robot_->set_link_spinning_friction(link_[k], spin);
@@ -140,9 +143,8 @@ class SimGripper final : public ggtwin::Gripper {
     sense(dt_s);
     const Eigen::VectorXd q = robot_->positions();
     const double half_max = 0.5 * max_width_m_, half_rate = 0.5 * max_rate_mps_;
-    // The KG-2's finger drives cannot be back-driven: while closing, neither finger
-    // gives back opening it has made. Two force-limited motors alone leave the pair
-    // free to slide together, and a squeezed die walks out of the grip on the lift.
+    // The ratchet (non_backdrivable): while closing, neither finger gives back opening
+    // it has made.
     const bool ratchet =
         non_backdrivable_ && !velocity_mode_ && 0.5 * target_m_ < std::max(q[dof_[0]], q[dof_[1]]);
     for (int k = 0; k < 2; ++k) {

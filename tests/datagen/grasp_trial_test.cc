@@ -86,8 +86,10 @@ TEST(GraspTrial, PadTorsionalFrictionHoldsTheMarker) {
   point_contacts.finger_spinning_friction_m = 0.0;
   const int without = marker_holds(point_contacts);
   std::printf("marker held in %d of 9 grasps, %d without torsional friction\n", with_pads, without);
-  EXPECT_GE(with_pads, 7);
-  EXPECT_LE(without, 5);
+  // With the world's solver converged (200 iterations) point contacts hold the marker
+  // near its middle too; the pads' torsional friction is what holds it off-centre.
+  EXPECT_GE(with_pads, 8);
+  EXPECT_LE(without, with_pads - 3);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The arm's KG-2 fingers hold household items in good top-down grasps through a 10 cm
 // lift: the marker (a cylinder on its side) closed across it anywhere near its centre
-// of mass, the golf ball, the toothbrush. Without pad torsional friction and
-// non-back-drivable drives the marker drops out in most of the same grasps.
+// of mass, the golf ball, the toothbrush, the die however it is turned. Without pad
+// torsional friction the marker drops out in most of the same grasps.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -52,11 +52,10 @@ TEST(FingerHold, HoldsTheMarkerAlongMostOfItsLength) {
   EXPECT_GE(held, 7);
 }
 
-// Two point contacts and free-sliding finger motors: the marker swings about the
-// closing axis on the lift and drops out in most of the same grasps.
+// Two point contacts: the marker swings about the closing axis on the lift and drops
+// out in most of the same grasps.
 TEST(FingerHoldWithoutPadModel, DropsTheMarkerInMostGrasps) {
-  const int held = marker_holds(
-      "{plugin: sim_gripper, finger_spinning_friction_m: 0.0, non_backdrivable: false}");
+  const int held = marker_holds("{plugin: sim_gripper, finger_spinning_friction_m: 0.0}");
   std::printf("marker held in %d of 9 grasps without the pad model\n", held);
   EXPECT_LE(held, 4);
 }
@@ -70,17 +69,40 @@ TEST(FingerHold, HoldsTheGolfBallAndTheToothbrush) {
   }
 }
 
-// The 66 mm ball (centre 33 mm up) is held when the pads (5 mm past the tool origin)
-// reach its middle, and squeezed out from above when they close on its upper half: the
-// reference's 20 mm below the top (tool at 46 mm) is too shallow for it, which is why
-// the controllers go 35 mm down.
-TEST(FingerHold, HoldsTheBallOnlyWhenThePadsReachItsMiddle) {
-  for (double z : {0.028, 0.035}) {
+// The 25 mm die, turned 0 to 90 degrees about the vertical between the closing fingers
+// (on its faces, or wedged on two edges), low and higher in the pads. With the world's
+// solver at 50 iterations the grip never converged and the die slid out of 6 of these
+// 8 grasps on the lift.
+TEST(FingerHold, HoldsTheDieHoweverItIsTurned) {
+  for (double yaw_deg : {0.0, 20.0, 45.0, 90.0}) {
+    for (double z : {0.006, 0.012}) {
+      SimRig s(Eigen::Vector3d(0.45, 0.0, 0.15));
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() =
+          Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      T.translation() = Eigen::Vector3d(0.45, 0.0, 0.03);
+      s.world().add_object(household("die"), T);
+      s.run(1.0);
+      const auto out = scripted_grasp(s, z);
+      EXPECT_TRUE(out.success) << "turned " << yaw_deg << " deg, tool at " << z
+                               << " m: " << out.reason;
+    }
+  }
+}
+
+// The 66 mm ball (centre 33 mm up) between flat vertical pads: a pad whose tip (5 mm
+// past the tool origin) stays above the equator meets the ball at its tip, where the
+// contact normal tilts up by asin((tip - 33 mm) / 33 mm) and the squeeze pushes the
+// ball down. Friction (ball 0.8 x pad 1.0) holds it while that tilt stays under
+// atan(0.8) = 39 degrees: held with the tool at 28 to 50 mm (tilt at most 24 degrees),
+// squeezed out at 62 mm (44 degrees).
+TEST(FingerHold, HoldsTheBallWhileThePadsMeetItInsideTheFrictionCone) {
+  for (double z : {0.028, 0.035, 0.046, 0.050}) {
     const auto out = grasp({"ball", 0.0, z});
     EXPECT_TRUE(out.success) << "tool at " << z << " m: " << out.reason;
   }
-  const auto high = grasp({"ball", 0.0, 0.046});
-  EXPECT_FALSE(high.success) << "tool at 0.046 m: " << high.reason;
+  const auto high = grasp({"ball", 0.0, 0.062});
+  EXPECT_FALSE(high.success) << "tool at 0.062 m: " << high.reason;
 }
 
 }  // namespace

@@ -97,6 +97,8 @@ void BulletWorld::reset(const BulletWorldConfig& config) {
   world_->setGravity(btVector3(0, 0, s(-config.gravity_mps2)));
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = config.solver_iterations;
+  // Bullet compares the largest squared velocity correction of an iteration.
+  info.m_leastSquaresResidualThreshold = s(config.solver_tolerance * config.solver_tolerance);
   // Split impulse only for deep penetrations (Bullet's default threshold, -4 cm): the
   // shallow squeeze of a closed gripper must stay a normal force, so friction can hold.
   info.m_splitImpulse = 1;
@@ -131,6 +133,9 @@ void BulletWorld::configure(const PluginContext& ctx) {
   c.solver_iterations = static_cast<int>(p.get_int("solver_iterations", c.solver_iterations));
   if (c.solver_iterations < 1 || c.solver_iterations > 1000)
     p.fail("solver_iterations", "solver_iterations must be in [1, 1000]");
+  c.solver_tolerance = p.get_double("solver_tolerance", c.solver_tolerance);
+  if (!(c.solver_tolerance >= 0.0 && c.solver_tolerance <= 1.0))
+    p.fail("solver_tolerance", "solver_tolerance must be in [0, 1] m/s");
   c.gravity_mps2 = p.get_double("gravity_mps2", c.gravity_mps2);
   c.table_top_z_m = p.get_double("table_top_z_m", c.table_top_z_m);
   c.table_size_m = p.get_vector_opt("table_size_m", 3).value_or(c.table_size_m);

@@ -20,7 +20,13 @@ namespace ggtwin::sim {
 
 struct BulletWorldConfig {
   double step_s = 1.0 / 240.0;  // fixed physics step
-  int solver_iterations = 50;
+  // The arm is a seven-link chain solved by projected Gauss-Seidel: at 50 iterations a
+  // grip was not converged, and a 25 mm die squeezed at 20 N slid out on the lift (2 of
+  // 8 scripted grasps held; 8 of 8 at 200).
+  int solver_iterations = 200;
+  // The solver stops early once no constraint row changes velocity by more than this
+  // (m/s or rad/s); 0 always runs solver_iterations.
+  double solver_tolerance = 1e-4;
   double gravity_mps2 = 9.81;  // along -z
   double table_top_z_m = 0.0;
   Eigen::Vector3d table_size_m{1.0, 1.0, 0.05};
@@ -41,9 +47,9 @@ class BulletWorld : public PhysicsWorld {
   BulletWorld(const BulletWorld&) = delete;
   BulletWorld& operator=(const BulletWorld&) = delete;
 
-  // Parameters: step_s, solver_iterations, gravity_mps2, table_top_z_m, table_size_m,
-  // table_friction, workspace_center_xy_m, workspace_size_xy_m, objects_dir, object_sets
-  // (list of set names: <objects_dir>/<set>.yaml), manifests (list of extra manifest
+  // Parameters: step_s, solver_iterations, solver_tolerance, gravity_mps2, table_top_z_m,
+  // table_size_m, table_friction, workspace_center_xy_m, workspace_size_xy_m, objects_dir,
+  // object_sets (list of set names: <objects_dir>/<set>.yaml), manifests (list of extra manifest
   // files), objects (names to keep; default all), placement (drop | none), drop_seed
   // (default: the scenario seed). Rebuilds the world and drops the objects.
   void configure(const PluginContext& context) override;
