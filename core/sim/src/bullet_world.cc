@@ -62,6 +62,7 @@ struct BulletWorld::Body {
   int id = -1;
   std::string name;
   double no_return_fraction = 0.0;
+  bool parts_differ_in_return = false;  // the parts' fractions are not all the same
   std::unique_ptr<ObjectShape> shape;
   std::unique_ptr<btDefaultMotionState> motion;
   std::unique_ptr<btRigidBody> rigid;
@@ -243,10 +244,7 @@ std::vector<SimObject> BulletWorld::objects() const {
     o.id = id;
     o.name = b->name;
     o.no_return_fraction = b->no_return_fraction;
-    const std::vector<double>& parts = b->shape->child_no_return_fraction;
-    if (std::any_of(parts.begin(), parts.end(),
-                    [&](double f) { return f != b->no_return_fraction; }))
-      o.part_no_return_fraction = parts;
+    if (b->parts_differ_in_return) o.part_no_return_fraction = b->shape->child_no_return_fraction;
     o.body = b->rigid.get();
     o.T_base_object = to_eigen(b->rigid->getWorldTransform() * b->shape->T_object_com.inverse());
     out.push_back(o);
@@ -268,9 +266,10 @@ int BulletWorld::add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_b
   // The body's own fraction is its parts' where they agree, else the object's (and the
   // parts carry theirs).
   const std::vector<double>& parts = b->shape->child_no_return_fraction;
-  const bool agree =
-      std::adjacent_find(parts.begin(), parts.end(), std::not_equal_to<>()) == parts.end();
-  b->no_return_fraction = agree && !parts.empty() ? parts.front() : spec.no_return_fraction;
+  b->parts_differ_in_return =
+      std::adjacent_find(parts.begin(), parts.end(), std::not_equal_to<>()) != parts.end();
+  b->no_return_fraction =
+      !b->parts_differ_in_return && !parts.empty() ? parts.front() : spec.no_return_fraction;
   const btTransform T_com = to_bt(T_base_object) * b->shape->T_object_com;
   b->motion = std::make_unique<btDefaultMotionState>(T_com);
   btRigidBody::btRigidBodyConstructionInfo ci(s(spec.mass_kg), b->motion.get(),
