@@ -71,7 +71,7 @@ TEST(FingerHold, HoldsTheGolfBallAndTheToothbrush) {
 
 // The 25 mm die, turned 0 to 90 degrees about the vertical between the closing fingers
 // (on its faces, or wedged on two edges), low and higher in the pads. With the world's
-// solver at 50 iterations the grip never converged and the die slid out of 6 of these
+// solver at 50 iterations the grip never converged and the die slid out of 5 of these
 // 8 grasps on the lift.
 TEST(FingerHold, HoldsTheDieHoweverItIsTurned) {
   for (double yaw_deg : {0.0, 20.0, 45.0, 90.0}) {

@@ -21,7 +21,7 @@ namespace ggtwin::sim {
 struct BulletWorldConfig {
   double step_s = 1.0 / 240.0;  // fixed physics step
   // The arm is a seven-link chain solved by projected Gauss-Seidel: at 50 iterations a
-  // grip was not converged, and a 25 mm die squeezed at 20 N slid out on the lift (2 of
+  // grip was not converged, and a 25 mm die squeezed at 20 N slid out on the lift (3 of
   // 8 scripted grasps held; 8 of 8 at 200).
   int solver_iterations = 200;
   // The solver stops early once no constraint row changes velocity by more than this
