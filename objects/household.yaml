@@ -7,8 +7,8 @@
 # Held to the paper's result: its household set failed at most 10 of 120 static
 # attempts (Sec. VI-A), so its clamp, screwdriver and cable were graspable.
 #  - The black parts return depth on part of their surface: 0.5 of their pixels return
-#    none (an assumption; 0.5 and 0.7 gave 28 and 25 of these 40 attempts, full
-#    dropout 4 of 40, none 29 of 40).
+#    none (an assumption; in the twin of the time, at 50 solver iterations, 0.5 and
+#    0.7 gave 28 and 25 of these 40 attempts, full dropout 4 of 40, none 29 of 40).
 #  - The cable is a loose coil 16 mm high with a free end: the paper's gripper cannot
 #    grasp anything lower than 15 mm (Sec. V-A), so its cable did not lie as one flat
 #    strand.
