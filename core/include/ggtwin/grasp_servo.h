@@ -15,9 +15,10 @@ namespace ggtwin {
 double grasp_yaw_error(const Eigen::Isometry3d& T_base_tool, double grasp_angle_rad);
 
 // Both controllers' default `grasp_depth_m`: 50 mm, so that the pads reach an object's
-// widest part; a ball gripped on its upper half is squeezed out
-// (FingerHold.HoldsTheBallOnlyWhenThePadsReachItsMiddle). The reference's 20 mm held 155
-// of 400 static twin attempts, 50 mm 192 (with the detector's centring).
+// widest part; pads that meet a ball too far above its middle squeeze it out
+// (FingerHold.HoldsTheBallWhileThePadsMeetItInsideTheFrictionCone). The reference's 20 mm
+// held 155 of 400 static twin attempts, 50 mm 192 (session 6, with the detector's
+// centring).
 inline constexpr double kDefaultGraspDepth_m = 0.05;
 
 // Where the tool frame (between the fingertips) must be to close on the surface point
