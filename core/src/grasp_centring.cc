@@ -17,7 +17,8 @@ CentredGrasp centre_grasp_on_depth(const ImageGrasp& image, const WorldGrasp& wo
   const Eigen::Vector2d dir(std::cos(image.angle_rad), -std::sin(image.angle_rad));  // (u, v)
   const Eigen::Vector2d across(-dir.y(), dir.x());
   const Eigen::Vector3d axis(std::cos(world.angle_rad), std::sin(world.angle_rad), 0.0);
-  const double floor_z = centre->z() - o.grasp_depth_m - o.pad_below_tool_m + 0.002;
+  const double floor_z =
+      std::max(centre->z() - o.grasp_depth_m - o.pad_below_tool_m + 0.002, o.min_floor_z_m);
   const double max_px = 1.5 * o.max_extent_m * px_per_m;
   const double half_jaw_px = 0.5 * o.jaw_m * px_per_m;
 

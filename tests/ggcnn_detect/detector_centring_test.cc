@@ -3,7 +3,8 @@
 // few millimetres of the ball's centre along its closing axis; a frame whose camera does
 // not look down at the table (70 degrees off the vertical; or no pose at all, the identity
 // `ggtwin detect` passes) keeps the network's own grasps. Grasps too wide for the fingers
-// go last.
+// go last. On the household marker, seen from the open loop's height, the best grasp
+// closes across it (align_to_narrowest) with both pads on it.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -170,9 +171,63 @@ TEST(DetectorCentring, PutsGraspsTooWideForTheFingersLast) {
   }
 }
 
+// The household marker lying at 30 degrees in the middle of the open loop's view
+// (350 mm up, looking straight down), nudged to nine places: the detector's best grasp
+// closes across it within 10 degrees (the network's own angle did in 1 of the 9) and
+// with both pads on it (17 mm from its ends).
+TEST(DetectorAlignment, ClosesAcrossTheMarkerWithThePadsOnIt) {
+  const sim::ObjectSpec marker =
+      sim::load_object_manifest(sim::default_objects_dir() / "household.yaml").get("marker");
+  const double yaw = M_PI / 6;
+  int across_raw = 0, across = 0, on_raw = 0, on = 0, n = 0;
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      sim::BulletWorld world;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      T.translation() = Eigen::Vector3d(0.45 + 0.03 * i, 0.03 * j, world.table_top_z_m() + 0.0095);
+      world.add_object(marker, T);
+      world.settle(1.0);
+      const Eigen::Isometry3d T_base_marker = world.objects().front().T_base_object;
+      const Eigen::Vector3d axis = T_base_marker.linear().col(0);
+      Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
+      T_base_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+      T_base_camera.translation() = Eigen::Vector3d(0.45, 0.0, world.table_top_z_m() + 0.35);
+      const DepthFrame frame = render_frame(world, T_base_camera);
+      const auto judge = [&](const WorldGrasp& g, int& across_count, int& on_count) {
+        const Eigen::Vector3d closing(std::cos(g.angle_rad), std::sin(g.angle_rad), 0.0);
+        const double off_deg = std::asin(std::min(1.0, std::abs(closing.dot(axis)))) * 180 / M_PI;
+        across_count += off_deg < 10.0;
+        // From the manifest origin the marker spans -60..+73 mm of its x axis (the cap's
+        // end); 1 mm of slack for the grid's pixels.
+        const double along = (g.position_m - T_base_marker.translation()).dot(axis);
+        on_count += along > -0.060 + 0.016 && along < 0.073 - 0.016;
+      };
+      const Detection raw =
+          ggcnn("{align_to_narrowest: false, shift_off_tips: false}")->detect(frame);
+      const Detection det = ggcnn("{}")->detect(frame);
+      ASSERT_FALSE(raw.world_grasps.empty());
+      ASSERT_FALSE(det.world_grasps.empty());
+      judge(raw.world_grasps.front(), across_raw, on_raw);
+      judge(det.world_grasps.front(), across, on);
+      ++n;
+    }
+  }
+  std::printf("across the marker: %d of %d (network's angle %d); pads on it: %d (%d)\n", across, n,
+              across_raw, on, on_raw);
+  ASSERT_LT(across_raw, n) << "the network closed across the marker anyway: no test";
+  EXPECT_GE(across, n - 1);
+  EXPECT_EQ(on, n);
+}
+
 TEST(DetectorCentring, RefusesBadLimits) {
   EXPECT_THROW(ggcnn("{centre_max_extent_m: 0}"), InputError);
   EXPECT_THROW(ggcnn("{centre_max_shift_m: -0.01}"), InputError);
+  EXPECT_THROW(ggcnn("{align_search_deg: 120}"), InputError);
+  EXPECT_THROW(ggcnn("{align_step_deg: 0}"), InputError);
+  EXPECT_THROW(ggcnn("{align_min_gain_fraction: 1}"), InputError);
+  EXPECT_THROW(ggcnn("{tip_margin_m: -0.001}"), InputError);
+  EXPECT_THROW(ggcnn("{object_min_height_m: -1}"), InputError);
   EXPECT_THROW(ggcnn("{centre_grasp_depth_m: -0.01}"), InputError);
   EXPECT_THROW(ggcnn("{plateau_fraction: 1.0}"), InputError);
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <optional>
 
 #include "ggtwin/grasp.h"
@@ -19,6 +20,9 @@ struct CentringOptions {
   double jaw_m = 0.022;             // pad width across the closing line (KG-2 URDF)
   double max_extent_m = 0.07;       // an object wider than the opening: grasp left alone
   double max_shift_m = 0.025;       // the centre moves at most this far
+  // Surface at or below this height is never object (the table plus a few millimetres,
+  // where an object is lower than the pads reach and the walk would take the table in).
+  double min_floor_z_m = -std::numeric_limits<double>::infinity();
 };
 
 // A pixel of the grid the grasp lives in -> its surface point in the base frame, or

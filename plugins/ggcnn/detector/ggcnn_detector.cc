@@ -1,12 +1,19 @@
 // Detector "ggcnn": the paper's pipeline. Depth frame -> centred square crop -> 300 px
 // -> inpaint -> mean-subtract, clip -> GG-CNN (oneDNN) -> angle/width decoding and
 // Gaussian filtering -> best grasp and local maxima -> back-projection (Eq. 1).
-// Then, not in the paper, where the frame's camera looks down: each grasp is centred on
-// the object along its closing axis (centre_on_depth; the ball of the household set was
-// 15-20 mm off and never grasped without it), and grasps across more object than the
-// fingers open to go last (demote_too_wide). Tried and left out: turning such grasps'
-// axes to where the object is narrowest (207 against 210 of 400 static attempts).
+// Then, not in the paper, where the frame's camera looks down: each grasp's closing axis
+// is turned (at most 45 degrees) to where the object between the pads is narrowest
+// (align_to_narrowest), a grasp at an object's tip moves along the pads onto it
+// (shift_off_tips), each grasp is centred on the object along its closing axis
+// (centre_on_depth; the ball of the household set was 15-20 mm off and never grasped
+// without it), and grasps across more object than the fingers open to go last
+// (demote_too_wide). Tried and left out: turning only too-wide grasps, to the narrowest
+// of all directions (207 against 210 of 400 static attempts); moving every grasp along
+// its pads to the middle of an elongated object (better on the household set, worse on
+// the adversarial one).
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "ggcnn/architectures.h"
@@ -16,6 +23,7 @@
 #include "ggcnn/threading.h"
 #include "ggtwin/depth_preprocess.h"
 #include "ggtwin/error.h"
+#include "ggtwin/grasp_alignment.h"
 #include "ggtwin/grasp_centring.h"
 #include "ggtwin/grasp_detector.h"
 #include "ggtwin/grasp_transforms.h"
@@ -72,6 +80,16 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     centring_.grasp_depth_m = p.get_double("centre_grasp_depth_m", centring_.grasp_depth_m);
     centring_.max_extent_m = p.get_double("centre_max_extent_m", centring_.max_extent_m);
     centring_.max_shift_m = p.get_double("centre_max_shift_m", centring_.max_shift_m);
+    align_to_narrowest_ = p.get_bool("align_to_narrowest", true);
+    alignment_.search_rad = p.get_double("align_search_deg", 45.0) * M_PI / 180.0;
+    alignment_.step_rad = p.get_double("align_step_deg", 7.5) * M_PI / 180.0;
+    alignment_.min_gain_m = p.get_double("align_min_gain_m", alignment_.min_gain_m);
+    alignment_.min_gain_fraction =
+        p.get_double("align_min_gain_fraction", alignment_.min_gain_fraction);
+    shift_off_tips_ = p.get_bool("shift_off_tips", true);
+    tips_.margin_m = p.get_double("tip_margin_m", tips_.margin_m);
+    tips_.max_shift_m = p.get_double("tip_max_shift_m", tips_.max_shift_m);
+    object_min_height_m_ = p.get_double("object_min_height_m", object_min_height_m_);
     const int threads = static_cast<int>(p.get_int("threads", 2));
     if (crop_px_ <= 0) p.fail("crop_px", "must be positive");
     if (post_.peaks.max_peaks <= 0) p.fail("top_k", "must be positive");
@@ -81,6 +99,15 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     if (!(centring_.grasp_depth_m >= 0.0)) p.fail("centre_grasp_depth_m", "must not be negative");
     if (!(centring_.max_extent_m > 0.0)) p.fail("centre_max_extent_m", "must be positive");
     if (!(centring_.max_shift_m >= 0.0)) p.fail("centre_max_shift_m", "must not be negative");
+    if (!(alignment_.search_rad >= 0.0 && alignment_.search_rad <= M_PI / 2))
+      p.fail("align_search_deg", "must be in [0, 90]");
+    if (!(alignment_.step_rad > 0.0)) p.fail("align_step_deg", "must be positive");
+    if (!(alignment_.min_gain_m >= 0.0)) p.fail("align_min_gain_m", "must not be negative");
+    if (!(alignment_.min_gain_fraction >= 0.0 && alignment_.min_gain_fraction < 1.0))
+      p.fail("align_min_gain_fraction", "must be in [0, 1)");
+    if (!(tips_.margin_m >= 0.0)) p.fail("tip_margin_m", "must not be negative");
+    if (!(tips_.max_shift_m >= 0.0)) p.fail("tip_max_shift_m", "must not be negative");
+    if (!(object_min_height_m_ >= 0.0)) p.fail("object_min_height_m", "must not be negative");
     // ModelError is an InputError: a bad weights file exits 2 in the CLI.
     const ggcnn::NetworkModel model = ggcnn::load_network_model(model_path, arch);
     arch_ = model.architecture;
@@ -120,6 +147,15 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     // from `ggtwin detect`) or one not looking down at a table keeps the paper's grasps.
     const bool looks_down = frame.T_base_camera.linear().col(2).z() < -0.5;
     std::vector<bool> too_wide;
+    const bool geometry =
+        looks_down && (centre_on_depth_ || align_to_narrowest_ || shift_off_tips_);
+    // Surface this little above the table is not object: the walks over an object lower
+    // than the pads reach would otherwise take the table in.
+    double floor_z_m = -std::numeric_limits<double>::infinity();
+    if (geometry && (align_to_narrowest_ || shift_off_tips_)) {
+      if (const std::optional<double> table = ggtwin::table_height_m(surface, window.output_size))
+        floor_z_m = *table + object_min_height_m_;
+    }
     // Network pixels -> the frame's pixels.
     auto in_frame = [&window](ggtwin::ImageGrasp g) {
       g.u_px = window.input_u(g.u_px);
@@ -135,17 +171,43 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
           ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera);
       double used_depth_m = depth_m;
       bool wide = false;
-      if (centre_on_depth_ && looks_down) {
+      if (geometry) {
         const double px_per_m = frame.intrinsics.fx / window.scale() / depth_m;
-        const ggtwin::CentredGrasp c =
-            ggtwin::centre_grasp_on_depth(g, w, surface, px_per_m, centring_);
-        wide = c.extent_m > centring_.max_extent_m;
-        if (c.moved) {
-          gi = in_frame(c.image);
-          w = c.world;
-          used_depth_m = in.depth_m[det.map.index(static_cast<int>(c.image.v_px),
-                                                  static_cast<int>(c.image.u_px))];
+        ggtwin::ImageGrasp grid = g;  // network pixels
+        if (align_to_narrowest_) {
+          ggtwin::CentringOptions band = centring_;
+          band.min_floor_z_m = floor_z_m;
+          const auto extent_at = [&](double angle_rad) {
+            ggtwin::ImageGrasp t = grid;
+            t.angle_rad = angle_rad;
+            const ggtwin::WorldGrasp tw =
+                ggtwin::image_to_world(in_frame(t), depth_m, frame.intrinsics, frame.T_base_camera);
+            return ggtwin::centre_grasp_on_depth(t, tw, surface, px_per_m, band).extent_m;
+          };
+          const double angle_rad =
+              ggtwin::narrowest_closing_angle(grid.angle_rad, extent_at, alignment_);
+          if (angle_rad != grid.angle_rad) {
+            grid.angle_rad = angle_rad;
+            w = ggtwin::image_to_world(in_frame(grid), depth_m, frame.intrinsics,
+                                       frame.T_base_camera);
+          }
         }
+        if (shift_off_tips_) {
+          const ggtwin::ShiftedGrasp s =
+              ggtwin::shift_grasp_off_tip(grid, w, surface, px_per_m, floor_z_m, tips_);
+          grid = s.image;
+          w = s.world;
+        }
+        if (centre_on_depth_) {
+          const ggtwin::CentredGrasp c =
+              ggtwin::centre_grasp_on_depth(grid, w, surface, px_per_m, centring_);
+          wide = c.extent_m > centring_.max_extent_m;
+          grid = c.image;
+          w = c.world;
+        }
+        gi = in_frame(grid);
+        used_depth_m =
+            in.depth_m[det.map.index(static_cast<int>(grid.v_px), static_cast<int>(grid.u_px))];
       }
       det.image_grasps.push_back(gi);
       det.world_grasps.push_back(w);
@@ -167,7 +229,11 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
   int crop_px_ = 400;
   int input_size_ = 300;
   bool centre_on_depth_ = true, demote_too_wide_ = true;
+  bool align_to_narrowest_ = true, shift_off_tips_ = true;
   ggtwin::CentringOptions centring_;
+  ggtwin::AlignmentOptions alignment_;
+  ggtwin::TipShiftOptions tips_;
+  double object_min_height_m_ = 0.004;
 };
 
 }  // namespace

@@ -1,0 +1,209 @@
+// Turning a grasp across the narrowest part of the object and moving it off an object's
+// tip, on analytic views from 350 mm straight down: an 18 mm bar (the household marker's
+// size) lying at 30 degrees, a 66 mm ball, a 25 mm cube, the table at z = 0.
+#include "ggtwin/grasp_alignment.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace ggtwin {
+namespace {
+
+constexpr double kF = 300.0, kC = 149.5, kHeight = 0.35;  // a 300 px grid
+constexpr int kGrid = 300;
+constexpr double kPxPerM = kF / kHeight;  // at the table; objects are nearer, a little larger
+
+struct Scene {
+  enum class Kind { bar, ball, cube } kind = Kind::bar;
+  double yaw_rad = M_PI / 6;                 // the bar's axis in the base frame
+  Eigen::Vector3d half{0.06, 0.009, 0.009};  // bar; the cube sets its own
+  double radius_m = 0.033;
+
+  // Base frame: x right, y up the image (the camera looks down, image v runs along -y).
+  static Eigen::Vector3d ray(double col, double row) {
+    return Eigen::Vector3d((col - kC) / kF, -(row - kC) / kF, -1.0).normalized();
+  }
+  [[nodiscard]] std::optional<Eigen::Vector3d> hit(int col, int row) const {
+    if (col < 0 || row < 0 || col >= kGrid || row >= kGrid) return std::nullopt;
+    const Eigen::Vector3d o(0, 0, kHeight), d = ray(col, row);
+    double t = -o.z() / d.z();  // the table
+    if (kind == Kind::ball) {
+      const Eigen::Vector3d c(0, 0, radius_m), oc = o - c;
+      const double b = oc.dot(d), disc = b * b - (oc.squaredNorm() - radius_m * radius_m);
+      if (disc >= 0) t = std::min(t, -b - std::sqrt(disc));
+    } else {  // slab test in the box's frame
+      const Eigen::Vector3d h = kind == Kind::cube ? Eigen::Vector3d(0.0125, 0.0125, 0.0125) : half;
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3d ol = R.transpose() * (o - Eigen::Vector3d(0, 0, h.z()));
+      const Eigen::Vector3d dl = R.transpose() * d;
+      double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 3; ++i) {
+        const double a = (-h[i] - ol[i]) / dl[i], b = (h[i] - ol[i]) / dl[i];
+        t0 = std::max(t0, std::min(a, b));
+        t1 = std::min(t1, std::max(a, b));
+      }
+      if (t0 <= t1) t = std::min(t, t0);
+    }
+    return o + t * d;
+  }
+  [[nodiscard]] SurfaceLookup lookup() const {
+    return [this](int c, int r) { return hit(c, r); };
+  }
+  // The grid pixel looking at the base point (x, y) on the object's top.
+  static Eigen::Vector2d pixel_of(const Eigen::Vector3d& p) {
+    const double s = kF / (kHeight - p.z());
+    return {kC + s * p.x(), kC - s * p.y()};
+  }
+};
+
+// The camera looks straight down with image v along -y: an image angle a closes along
+// the base direction (cos a, sin a) (grasp.h: angle counter-clockwise in the image).
+WorldGrasp world_of(const Scene& s, const ImageGrasp& g) {
+  WorldGrasp w;
+  w.position_m =
+      *s.hit(static_cast<int>(std::lround(g.u_px)), static_cast<int>(std::lround(g.v_px)));
+  w.angle_rad = g.angle_rad;
+  w.width_m = 0.05;
+  return w;
+}
+
+ImageGrasp at(const Eigen::Vector3d& p, double angle_rad) {
+  const Eigen::Vector2d px = Scene::pixel_of(p).array().round();
+  return {.u_px = px.x(), .v_px = px.y(), .angle_rad = angle_rad, .width_px = 50.0};
+}
+
+// The band the centring walks find between the pads, over what stands 4 mm above the table.
+double band_extent(const Scene& s, ImageGrasp g, double angle_rad) {
+  g.angle_rad = angle_rad;
+  CentringOptions o;
+  o.min_floor_z_m = 0.004;
+  return centre_grasp_on_depth(g, world_of(s, g), s.lookup(), kPxPerM, o).extent_m;
+}
+
+double angle_off_perpendicular_deg(double closing_rad, double bar_yaw_rad) {
+  const double d = std::remainder(closing_rad - (bar_yaw_rad + M_PI / 2), M_PI);
+  return std::abs(d) * 180.0 / M_PI;
+}
+
+TEST(TableHeight, IsTheMedianSurfaceWithAnObjectInView) {
+  Scene s;
+  const std::optional<double> z = table_height_m(s.lookup(), kGrid);
+  ASSERT_TRUE(z.has_value());
+  EXPECT_NEAR(*z, 0.0, 1e-6);
+  EXPECT_FALSE(table_height_m([](int, int) { return std::optional<Eigen::Vector3d>(); }, kGrid));
+}
+
+TEST(NarrowestClosingAngle, TurnsAGraspFortyDegreesOffAcrossTheBar) {
+  Scene s;
+  const Eigen::Vector3d centre(0.0, 0.0, 0.018);
+  for (double off_deg : {-40.0, -25.0, 25.0, 40.0}) {
+    const double a0 = s.yaw_rad + M_PI / 2 + off_deg * M_PI / 180.0;
+    const ImageGrasp g = at(centre, a0);
+    const double a = narrowest_closing_angle(
+        a0, [&](double angle) { return band_extent(s, g, angle); }, AlignmentOptions{});
+    EXPECT_LE(angle_off_perpendicular_deg(a, s.yaw_rad), 7.6) << off_deg;
+    EXPECT_GT(angle_off_perpendicular_deg(a0, s.yaw_rad), 24.0);
+  }
+}
+
+TEST(NarrowestClosingAngle, KeepsAGraspAlreadyAcrossTheBar) {
+  Scene s;
+  const double a0 = s.yaw_rad + M_PI / 2 + 3.0 * M_PI / 180.0;
+  const ImageGrasp g = at({0.01, 0.0, 0.018}, a0);
+  EXPECT_EQ(narrowest_closing_angle(a0, [&](double a) { return band_extent(s, g, a); }, {}), a0);
+}
+
+// Off the ball's middle some bands are a few millimetres narrower than the network's;
+// turning to them would pinch the ball off its middle, and the fraction rule keeps it.
+TEST(NarrowestClosingAngle, KeepsTheNetworksAngleOnABallOffItsMiddle) {
+  Scene s;
+  s.kind = Scene::Kind::ball;
+  int tempted = 0;
+  for (double off_m : {0.01, 0.02, 0.025})
+    for (double a0 : {0.0, 0.4, 0.8, 1.2}) {
+      const ImageGrasp g = at({0.0, off_m, 0.06}, a0);
+      const auto extent = [&](double a) { return band_extent(s, g, a); };
+      EXPECT_EQ(narrowest_closing_angle(a0, extent, {}), a0) << off_m << " " << a0;
+      AlignmentOptions absolute_only;
+      absolute_only.min_gain_fraction = 0.0;
+      tempted += narrowest_closing_angle(a0, extent, absolute_only) != a0;
+    }
+  EXPECT_GT(tempted, 0);  // the 3 mm rule alone would have turned some
+}
+
+TEST(NarrowestClosingAngle, NeedsBothGainsToTurn) {
+  const auto extent = [](double a) { return a == 0.0 ? 0.030 : 0.026; };  // 4 mm, 13 %
+  AlignmentOptions o;
+  EXPECT_EQ(narrowest_closing_angle(0.0, extent, o), 0.0);
+  o.min_gain_fraction = 0.1;
+  EXPECT_NE(narrowest_closing_angle(0.0, extent, o), 0.0);
+  o.min_gain_m = 0.005;
+  EXPECT_EQ(narrowest_closing_angle(0.0, extent, o), 0.0);
+}
+
+// Along the bar from its middle: the grasp closes across the bar.
+ImageGrasp across_bar_at(const Scene& s, double along_m) {
+  const Eigen::Vector3d p(along_m * std::cos(s.yaw_rad), along_m * std::sin(s.yaw_rad), 0.018);
+  return at(p, s.yaw_rad + M_PI / 2);
+}
+
+double along_bar(const Scene& s, const Eigen::Vector3d& p) {
+  return p.x() * std::cos(s.yaw_rad) + p.y() * std::sin(s.yaw_rad);
+}
+
+TEST(ShiftOffTip, MovesAGraspAtTheBarsEndInwardUntilThePadsAreOnIt) {
+  Scene s;
+  const TipShiftOptions o;
+  const double need = 0.5 * o.jaw_m + o.margin_m;  // 17 mm
+  for (double sign : {-1.0, 1.0}) {
+    const ImageGrasp g = across_bar_at(s, sign * 0.055);  // 5 mm from the end
+    const ShiftedGrasp out = shift_grasp_off_tip(g, world_of(s, g), s.lookup(), kPxPerM, 0.004, o);
+    const double along = along_bar(s, out.world.position_m);
+    EXPECT_NEAR(std::abs(along), 0.06 - need, 0.003) << sign;
+    EXPECT_LT(along * sign, 0.055);
+    EXPECT_NEAR(out.world.position_m.z(), 0.018, 0.001);
+    // The image pixel is the one looking at the new centre.
+    const std::optional<Eigen::Vector3d> seen =
+        s.hit(static_cast<int>(out.image.u_px), static_cast<int>(out.image.v_px));
+    ASSERT_TRUE(seen.has_value());
+    EXPECT_NEAR(along_bar(s, *seen), along, 0.002);
+  }
+}
+
+TEST(ShiftOffTip, LeavesAGraspWithThePadsOnTheBar) {
+  Scene s;
+  for (double along : {0.0, 0.03, -0.035}) {
+    const ImageGrasp g = across_bar_at(s, along);
+    const ShiftedGrasp out = shift_grasp_off_tip(g, world_of(s, g), s.lookup(), kPxPerM, 0.004, {});
+    EXPECT_EQ(out.shift_m, 0.0) << along;
+    EXPECT_EQ(out.image.u_px, g.u_px);
+    EXPECT_EQ(out.image.v_px, g.v_px);
+  }
+}
+
+TEST(ShiftOffTip, CentresThePadsOnAnObjectShorterThanThem) {
+  Scene s;
+  s.kind = Scene::Kind::cube;
+  s.yaw_rad = 0.0;
+  // Closing along x, the pads along y, 7 mm off the cube's middle.
+  const ImageGrasp g = at({0.0, 0.007, 0.025}, 0.0);
+  const ShiftedGrasp out = shift_grasp_off_tip(g, world_of(s, g), s.lookup(), kPxPerM, 0.004, {});
+  EXPECT_NEAR(out.world.position_m.y(), 0.0, 0.0015);
+  EXPECT_NEAR(out.world.position_m.x(), 0.0, 0.001);  // moved along the pads only
+}
+
+// With the table counted as object (no floor above it), no tip is found.
+TEST(ShiftOffTip, NeedsAFloorAboveTheTable) {
+  Scene s;
+  const ImageGrasp g = across_bar_at(s, 0.055);
+  const double no_floor = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(shift_grasp_off_tip(g, world_of(s, g), s.lookup(), kPxPerM, no_floor, {}).shift_m, 0.0);
+}
+
+}  // namespace
+}  // namespace ggtwin
