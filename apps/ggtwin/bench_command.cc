@@ -16,10 +16,14 @@ namespace ggtwin::cli {
 namespace {
 
 // A table 0.45 m below the camera with three objects and ~2 % invalid pixels (the
-// SR300's edge dropouts), different noise every frame, fixed by the seed.
+// SR300's edge dropouts), different noise every frame, fixed by the seed. The camera
+// looks straight down from a pose, so the detector's geometric steps on its grasps
+// (centring, turning, tips) are timed with the rest, as they run in the twin.
 DepthFrame bench_frame(std::mt19937& rng) {
   DepthFrame f;
   f.intrinsics = sr300_intrinsics();
+  f.T_base_camera.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  f.T_base_camera.translation() = Eigen::Vector3d(0.0, 0.0, 0.45);
   f.image = DepthImage(640, 480);
   std::normal_distribution<float> noise(0.0f, 0.001f);
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
