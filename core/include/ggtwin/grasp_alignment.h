@@ -1,9 +1,10 @@
 // Two geometric steps on a grasp, from the depth it was found in, before centring: the
 // closing axis turned to where the object between the pads is narrowest, and a grasp at
-// an object's tip moved along the pads until both pads lie on it. Not in the paper
-// (detector options `align_to_narrowest`, `shift_off_tips`): from 350 mm the network's
-// angle across the household marker was 20-50 degrees off in most open-loop grasps, and
-// the closed loop's grasps sat at the marker's ends, where it swung out on the lift.
+// an object's tip moved along the pads until both pads lie on it (on an object shorter
+// than the pads, the pads centred on it). Not in the paper (detector options
+// `align_to_narrowest`, `shift_off_tips`): from 350 mm the network's angle across the
+// household marker was 20-50 degrees off in most open-loop grasps, and the closed loop's
+// grasps sat at the marker's ends, where it swung out on the lift.
 #pragma once
 
 #include <cmath>
@@ -50,9 +51,11 @@ struct ShiftedGrasp {
 };
 
 // Walks the pads' line (across the closing line, through the centre) both ways over the
-// surface above `floor_z_m`. Where the object ends nearer than half a pad plus the margin
-// on one side and goes on past that on the other, the centre moves inward until it is
-// that far from the end (at most max_shift_m); otherwise the grasp is returned unmoved.
+// surface above `floor_z_m`. Where the object there is shorter than the pads and both
+// margins, the pads are centred on it; where it is longer but ends nearer than half a
+// pad plus the margin on one side, the centre moves inward until it is that far from the
+// end (and the other end is no nearer). At most max_shift_m either way; otherwise the
+// grasp is returned unmoved.
 ShiftedGrasp shift_grasp_off_tip(const ImageGrasp& image, const WorldGrasp& world,
                                  const SurfaceLookup& surface, double px_per_m, double floor_z_m,
                                  const TipShiftOptions& options);
