@@ -3,8 +3,8 @@
 // an object's tip moved along the pads until both pads lie on it (on an object shorter
 // than the pads, the pads centred on it). Not in the paper (detector options
 // `align_to_narrowest`, `shift_off_tips`): from 350 mm the network's angle across the
-// household marker was 20-50 degrees off in most open-loop grasps, and the closed loop's
-// grasps sat at the marker's ends, where it swung out on the lift.
+// household marker was 20-45 degrees off in 6 of 10 open-loop grasps, and the closed
+// loop's grasps sat 8-13 mm from the marker's ends, where it slipped out after the lift.
 #pragma once
 
 #include <cmath>
