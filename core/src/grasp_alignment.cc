@@ -36,7 +36,7 @@ double narrowest_closing_angle(double image_angle_rad,
   }
   const bool narrower_enough =
       best < own - o.min_gain_m && best < (1.0 - o.min_gain_fraction) * own;
-  return narrower_enough ? best_angle : image_angle_rad;
+  return narrower_enough ? wrap_grasp_angle(best_angle) : image_angle_rad;
 }
 
 ShiftedGrasp shift_grasp_off_tip(const ImageGrasp& image, const WorldGrasp& world,
@@ -50,24 +50,16 @@ ShiftedGrasp shift_grasp_off_tip(const ImageGrasp& image, const WorldGrasp& worl
   // The pads' line in the image (across the closing line) and in the base frame.
   const Eigen::Vector2d along_pads(std::sin(image.angle_rad), std::cos(image.angle_rad));
   const Eigen::Vector3d pads_axis(-std::sin(world.angle_rad), std::cos(world.angle_rad), 0.0);
-  struct Sample {
-    int u, v;
-    double z, t;  // t: along pads_axis from the centre, m
-  };
-  std::vector<Sample> line;
+  std::vector<WalkSample> line;
   double t_minus = 0.0, t_plus = 0.0;
-  const double max_px = o.reach_m * px_per_m;
+  const Eigen::Vector2d start(u0, v0);
   for (double sign : {-1.0, 1.0}) {
-    for (double s = 1.0; s <= max_px; s += 1.0) {
-      const int iu = static_cast<int>(std::lround(u0 + sign * s * along_pads.x()));
-      const int iv = static_cast<int>(std::lround(v0 + sign * s * along_pads.y()));
-      const std::optional<Eigen::Vector3d> p = surface(iu, iv);
-      if (!p || !(p->z() > floor_z_m)) break;
-      const double t = (*p - *centre).dot(pads_axis);
-      t_minus = std::min(t_minus, t);
-      t_plus = std::max(t_plus, t);
-      line.push_back({iu, iv, p->z(), t});
-    }
+    walk_surface(surface, start, sign * along_pads, 1.0, o.reach_m * px_per_m, floor_z_m, *centre,
+                 pads_axis, [&](const WalkSample& w) {
+                   t_minus = std::min(t_minus, w.t);
+                   t_plus = std::max(t_plus, w.t);
+                   line.push_back(w);
+                 });
   }
   const double need = 0.5 * o.jaw_m + o.margin_m;
   double shift = 0.0;
@@ -79,14 +71,11 @@ ShiftedGrasp shift_grasp_off_tip(const ImageGrasp& image, const WorldGrasp& worl
     shift = std::min({need + t_minus, o.max_shift_m, t_plus - need});
   }
   if (shift == 0.0 || line.empty()) return out;
-  const Sample& nearest =
-      *std::min_element(line.begin(), line.end(), [shift](const Sample& a, const Sample& b) {
-        return std::abs(a.t - shift) < std::abs(b.t - shift);
-      });
+  const WalkSample& nearest = nearest_sample(line, shift);
   out.image.u_px = nearest.u;
   out.image.v_px = nearest.v;
   const Eigen::Vector3d moved = *centre + shift * pads_axis;
-  out.world.position_m = Eigen::Vector3d(moved.x(), moved.y(), nearest.z);
+  out.world.position_m = Eigen::Vector3d(moved.x(), moved.y(), nearest.p.z());
   out.shift_m = shift;
   return out;
 }

@@ -6,6 +6,12 @@
 
 namespace ggtwin {
 
+const WalkSample& nearest_sample(const std::vector<WalkSample>& samples, double t) {
+  return *std::min_element(samples.begin(), samples.end(), [t](const auto& a, const auto& b) {
+    return std::abs(a.t - t) < std::abs(b.t - t);
+  });
+}
+
 CentredGrasp centre_grasp_on_depth(const ImageGrasp& image, const WorldGrasp& world,
                                    const SurfaceLookup& surface, double px_per_m,
                                    const CentringOptions& o) {
@@ -22,35 +28,24 @@ CentredGrasp centre_grasp_on_depth(const ImageGrasp& image, const WorldGrasp& wo
   const double max_px = 1.5 * o.max_extent_m * px_per_m;
   const double half_jaw_px = 0.5 * o.jaw_m * px_per_m;
 
-  double t_minus = 0.0, t_plus = 0.0;  // outermost object points along the axis, m
-  struct Sample {
-    int u, v;
-    Eigen::Vector3d p;
-    double t;  // along the axis from the centre, m
-  };
-  std::vector<Sample> centre_line;  // object pixels of the centre line
-  auto walk = [&](double off_px, double sign) {
-    for (double s = 0.0; s <= max_px; s += 1.0) {
-      const int iu = static_cast<int>(std::lround(u0 + off_px * across.x() + sign * s * dir.x()));
-      const int iv = static_cast<int>(std::lround(v0 + off_px * across.y() + sign * s * dir.y()));
-      const std::optional<Eigen::Vector3d> p = surface(iu, iv);
-      if (!p || !(p->z() > floor_z)) return;
-      const double t = (*p - *centre).dot(axis);
-      t_minus = std::min(t_minus, t);
-      t_plus = std::max(t_plus, t);
-      if (off_px == 0.0) centre_line.push_back({iu, iv, *p, t});
+  double t_minus = 0.0, t_plus = 0.0;   // outermost object points along the axis, m
+  std::vector<WalkSample> centre_line;  // object pixels of the centre line
+  for (double off : {0.0, -half_jaw_px, half_jaw_px}) {
+    const Eigen::Vector2d start(u0 + off * across.x(), v0 + off * across.y());
+    for (double sign : {-1.0, 1.0}) {
+      walk_surface(surface, start, sign * dir, 0.0, max_px, floor_z, *centre, axis,
+                   [&](const WalkSample& w) {
+                     t_minus = std::min(t_minus, w.t);
+                     t_plus = std::max(t_plus, w.t);
+                     if (off == 0.0) centre_line.push_back(w);
+                   });
     }
-  };
-  for (double off : {0.0, -half_jaw_px, half_jaw_px})
-    for (double sign : {-1.0, 1.0}) walk(off, sign);
+  }
   out.extent_m = t_plus - t_minus;
   if (out.extent_m > o.max_extent_m || centre_line.empty()) return out;
   const double shift = std::clamp(0.5 * (t_plus + t_minus), -o.max_shift_m, o.max_shift_m);
   // The image pixel: the centre line's nearest the new centre.
-  const Sample& nearest = *std::min_element(centre_line.begin(), centre_line.end(),
-                                            [shift](const Sample& a, const Sample& b) {
-                                              return std::abs(a.t - shift) < std::abs(b.t - shift);
-                                            });
+  const WalkSample& nearest = nearest_sample(centre_line, shift);
   out.image.u_px = nearest.u;
   out.image.v_px = nearest.v;
   // The centre goes exactly `shift` along the axis from where it was, at the height of

@@ -111,6 +111,19 @@ TEST(NarrowestClosingAngle, TurnsAGraspFortyDegreesOffAcrossTheBar) {
   }
 }
 
+// The bar's perpendicular at 1.9 rad is -1.24 in the network's [-pi/2, pi/2); a turn
+// from 1.4 that crosses pi/2 comes back in that range.
+TEST(NarrowestClosingAngle, TurnsIntoTheNetworksAngleRange) {
+  Scene s;
+  s.yaw_rad = 1.9 - M_PI / 2;
+  const ImageGrasp g = at({0.0, 0.0, 0.018}, 1.4);
+  const double a =
+      narrowest_closing_angle(1.4, [&](double angle) { return band_extent(s, g, angle); }, {});
+  EXPECT_GE(a, -M_PI / 2);
+  EXPECT_LT(a, M_PI / 2);
+  EXPECT_LE(angle_off_perpendicular_deg(a, s.yaw_rad), 7.6);
+}
+
 TEST(NarrowestClosingAngle, KeepsAGraspAlreadyAcrossTheBar) {
   Scene s;
   const double a0 = s.yaw_rad + M_PI / 2 + 3.0 * M_PI / 180.0;

@@ -32,7 +32,8 @@ struct AlignmentOptions {
 
 // The image angle, within search_rad of `image_angle_rad`, whose closing band (the
 // centring walks' extent) `extent_at` finds narrowest, when it is narrower enough than
-// at the network's own angle; otherwise `image_angle_rad`.
+// at the network's own angle, wrapped into [-pi/2, pi/2) as the network's angles are;
+// otherwise `image_angle_rad`.
 double narrowest_closing_angle(double image_angle_rad,
                                const std::function<double(double image_angle_rad)>& extent_at,
                                const AlignmentOptions& options);

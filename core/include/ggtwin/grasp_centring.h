@@ -6,9 +6,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "ggtwin/grasp.h"
 
@@ -28,6 +30,34 @@ struct CentringOptions {
 // A pixel of the grid the grasp lives in -> its surface point in the base frame, or
 // nothing (outside the grid, no depth).
 using SurfaceLookup = std::function<std::optional<Eigen::Vector3d>(int col, int row)>;
+
+// A surface point met on a walk over the grid: its pixel, the point, and its distance
+// `t` along the walk's world axis from the walk's origin.
+struct WalkSample {
+  int u = 0, v = 0;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  double t = 0.0;
+};
+
+// Steps from `start_px` along `dir_px` (a unit grid direction, either way) at s = first_s,
+// first_s + 1, ... up to max_px pixels, and hands each pixel's surface point to `visit`
+// until the surface there ends or is no higher than floor_z_m. The walks of centring and
+// of the tip shift.
+template <class Visit>
+void walk_surface(const SurfaceLookup& surface, const Eigen::Vector2d& start_px,
+                  const Eigen::Vector2d& dir_px, double first_s, double max_px, double floor_z_m,
+                  const Eigen::Vector3d& origin, const Eigen::Vector3d& axis, Visit&& visit) {
+  for (double s = first_s; s <= max_px; s += 1.0) {
+    const int iu = static_cast<int>(std::lround(start_px.x() + s * dir_px.x()));
+    const int iv = static_cast<int>(std::lround(start_px.y() + s * dir_px.y()));
+    const std::optional<Eigen::Vector3d> p = surface(iu, iv);
+    if (!p || !(p->z() > floor_z_m)) return;
+    visit(WalkSample{iu, iv, *p, (*p - origin).dot(axis)});
+  }
+}
+
+// The sample whose t is nearest `t` (`samples` not empty).
+const WalkSample& nearest_sample(const std::vector<WalkSample>& samples, double t);
 
 struct CentredGrasp {
   ImageGrasp image;       // the grid pixel nearest the new centre along the closing line
