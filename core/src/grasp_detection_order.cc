@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cstddef>
+#include <numeric>
 #include <vector>
 
 #include "ggtwin/error.h"
@@ -6,14 +8,14 @@
 
 namespace ggtwin {
 
-void move_flagged_grasps_last(Detection& d, const std::vector<bool>& flagged) {
+void order_grasps_by_rank(Detection& d, const std::vector<int>& rank) {
   const std::size_t n = d.image_grasps.size();
-  if (d.world_grasps.size() != n || d.depth_m.size() != n || flagged.size() != n)
-    throw InputError("move_flagged_grasps_last: grasp lists of different lengths");
-  std::vector<std::size_t> order;
-  for (const bool last : {false, true})
-    for (std::size_t i = 0; i < n; ++i)
-      if (flagged[i] == last) order.push_back(i);
+  if (d.world_grasps.size() != n || d.depth_m.size() != n || rank.size() != n)
+    throw InputError("order_grasps_by_rank: grasp lists of different lengths");
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&rank](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
   auto permute = [&order](auto& v) {
     const auto copy = v;
     for (std::size_t i = 0; i < order.size(); ++i) v[i] = copy[order[i]];

@@ -20,10 +20,10 @@ Detection numbered(int n) {
   return d;
 }
 
-TEST(GraspOrder, MovesFlaggedGraspsLastKeepingEachGroupsOrder) {
-  Detection d = numbered(5);
-  move_flagged_grasps_last(d, {true, false, true, false, false});
-  const std::vector<double> want = {1, 3, 4, 0, 2};
+TEST(GraspOrder, PutsLowerRanksFirstKeepingEachRanksOrder) {
+  Detection d = numbered(6);
+  order_grasps_by_rank(d, {1, 0, 2, 0, 1, 0});
+  const std::vector<double> want = {1, 3, 5, 0, 4, 2};
   for (std::size_t i = 0; i < want.size(); ++i) {
     EXPECT_EQ(d.image_grasps[i].u_px, want[i]);
     EXPECT_EQ(d.world_grasps[i].quality, want[i]);  // the lists move together
@@ -31,9 +31,9 @@ TEST(GraspOrder, MovesFlaggedGraspsLastKeepingEachGroupsOrder) {
   }
 }
 
-TEST(GraspOrder, RefusesFlagsOfAnotherLength) {
+TEST(GraspOrder, RefusesRanksOfAnotherLength) {
   Detection d = numbered(3);
-  EXPECT_THROW(move_flagged_grasps_last(d, {true}), InputError);
+  EXPECT_THROW(order_grasps_by_rank(d, {1}), InputError);
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 // not look down at the table (70 degrees off the vertical; or no pose at all, the identity
 // `ggtwin detect` passes) keeps the network's own grasps. Grasps too wide for the fingers
 // go last. On the household marker, seen from the open loop's height, the best grasp
-// closes across it (align_to_narrowest) with both pads on it.
+// closes across it (align_to_narrowest) with both pads on it. On the household cable's
+// coil, the best grasp's fingers come down clear of it (check_finger_clearance).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -16,11 +17,16 @@
 
 #include "ggtwin/error.h"
 #include "ggtwin/grasp_detector.h"
+#include "ggtwin/grasp_servo.h"
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/sim/bullet_world.h"
+#include "ggtwin/sim/datagen/grasp_candidates.h"
+#include "ggtwin/sim/datagen/image_generator.h"
+#include "ggtwin/sim/grasp_collision.h"
 #include "ggtwin/sim/object_manifest.h"
 #include "ggtwin/sim/render_depth.h"
 #include "ggtwin/sim/render_mesh.h"
+#include "ggtwin/sim/robot_model.h"
 #include "ggtwin/sim/sr300_model.h"
 #include "test_box.h"
 
@@ -157,8 +163,9 @@ TEST(DetectorCentring, PutsGraspsTooWideForTheFingersLast) {
   auto on_slab = [](const WorldGrasp& g) {
     return std::abs(g.position_m.x() - 0.42) < 0.05 && std::abs(g.position_m.y() + 0.03) < 0.05;
   };
-  const Detection off = ggcnn("{top_k: 8, demote_too_wide: false}")->detect(frame);
-  const Detection on = ggcnn("{top_k: 8}")->detect(frame);
+  const Detection off =
+      ggcnn("{top_k: 8, demote_too_wide: false, check_finger_clearance: false}")->detect(frame);
+  const Detection on = ggcnn("{top_k: 8, check_finger_clearance: false}")->detect(frame);
   int slab_before_block = 0;
   for (std::size_t i = 0; i + 1 < off.world_grasps.size(); ++i)
     if (on_slab(off.world_grasps[i]) && !on_slab(off.world_grasps[i + 1])) ++slab_before_block;
@@ -220,6 +227,53 @@ TEST(DetectorAlignment, ClosesAcrossTheMarkerWithThePadsOnIt) {
   EXPECT_EQ(on, n);
 }
 
+// The household cable, a 16 mm coil (a ring 60-80 mm across), dropped at nine places in
+// the open loop's view: the detector's best grasp, at the controllers' depth and opening,
+// comes down with both fingers clear of it (FCL, the robot's finger boxes) at least twice
+// as often as without the clearance check, centring over the table.
+TEST(DetectorClearance, PutsGraspsWithAFingerOnTheCoilLast) {
+  const sim::ObjectSpec cable =
+      sim::load_object_manifest(sim::default_objects_dir() / "household.yaml").get("cable");
+  static const sim::RobotModel mico =
+      sim::RobotModel::from_urdf_file(sim::datagen::default_robot_urdf());
+  int hits_unchecked = 0, hits = 0, n = 0;
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      sim::BulletWorld world;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() =
+          Eigen::AngleAxisd(0.7 * (3 * i + j), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      T.translation() = Eigen::Vector3d(0.45 + 0.03 * i, 0.03 * j, world.table_top_z_m() + 0.009);
+      world.add_object(cable, T);
+      world.settle(1.0);
+      Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
+      T_base_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+      T_base_camera.translation() = Eigen::Vector3d(0.45, 0.0, world.table_top_z_m() + 0.35);
+      const DepthFrame frame = render_frame(world, T_base_camera);
+      sim::GraspCollisionChecker checker(mico);
+      checker.add_world(world, false);  // the tips may brush the table; the coil is the test
+      const auto finger_hits = [&](const Detection& d) {
+        EXPECT_FALSE(d.world_grasps.empty());
+        if (d.world_grasps.empty()) return 0;
+        const WorldGrasp& g = d.world_grasps.front();
+        const Eigen::Vector3d tool =
+            grasp_goal_position(g.position_m, kDefaultGraspDepth_m, world.table_top_z_m() + 0.006);
+        const sim::GraspCollision c =
+            checker.check_approach(sim::datagen::vertical_tool_pose(tool, g.angle_rad),
+                                   std::min(g.width_m + 0.02, 0.07), 0.17);
+        return c.collides && c.part.rfind("finger", 0) == 0 ? 1 : 0;
+      };
+      hits_unchecked += finger_hits(
+          ggcnn("{check_finger_clearance: false, centre_above_table: false}")->detect(frame));
+      hits += finger_hits(ggcnn("{}")->detect(frame));
+      ++n;
+    }
+  }
+  std::printf("a finger on the coil: %d of %d (unchecked %d)\n", hits, n, hits_unchecked);
+  ASSERT_GE(hits_unchecked, 2) << "the network's grasps cleared the coil anyway: no test";
+  EXPECT_LE(hits, hits_unchecked / 2);
+}
+
 TEST(DetectorCentring, RefusesBadLimits) {
   EXPECT_THROW(ggcnn("{centre_max_extent_m: 0}"), InputError);
   EXPECT_THROW(ggcnn("{centre_max_shift_m: -0.01}"), InputError);
@@ -230,6 +284,12 @@ TEST(DetectorCentring, RefusesBadLimits) {
   EXPECT_THROW(ggcnn("{object_min_height_m: -1}"), InputError);
   EXPECT_THROW(ggcnn("{centre_grasp_depth_m: -0.01}"), InputError);
   EXPECT_THROW(ggcnn("{plateau_fraction: 1.0}"), InputError);
+  EXPECT_THROW(ggcnn("{clearance_grasp_depth_m: -0.01}"), InputError);
+  EXPECT_THROW(ggcnn("{clearance_min_tool_z_m: .nan}"), InputError);
+  EXPECT_THROW(ggcnn("{clearance_width_margin_m: -0.01}"), InputError);
+  EXPECT_THROW(ggcnn("{clearance_max_opening_m: 0}"), InputError);
+  EXPECT_THROW(ggcnn("{clearance_slack_m: -0.001}"), InputError);
+  EXPECT_THROW(ggcnn("{check_finger_clearance: maybe}"), InputError);
 }
 
 }  // namespace

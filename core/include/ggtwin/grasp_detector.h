@@ -23,9 +23,9 @@ struct Detection {
   std::map<std::string, double> stage_ms;           // latency per stage, for benchmarks and logs
 };
 
-// Reorders a detection's grasps (image, world and depth together) so that the flagged
-// ones come last, each group keeping its order. `flagged` has one entry per grasp.
-void move_flagged_grasps_last(Detection& detection, const std::vector<bool>& flagged);
+// Reorders a detection's grasps (image, world and depth together) by rank, lowest
+// first, grasps of equal rank keeping their order. `rank` has one entry per grasp.
+void order_grasps_by_rank(Detection& detection, const std::vector<int>& rank);
 
 class GraspDetector : public Plugin {
  public:

@@ -6,11 +6,13 @@
 // (align_to_narrowest), a grasp at an object's tip moves along the pads onto it
 // (shift_off_tips), each grasp is centred on the object along its closing axis
 // (centre_on_depth; the ball of the household set was 15-20 mm off and never grasped
-// without it), and grasps across more object than the fingers open to go last
-// (demote_too_wide). Tried and left out: turning only too-wide grasps, to the narrowest
-// of all directions (207 against 210 of 400 static attempts); moving every grasp along
-// its pads to the middle of an elongated object (better on the household set, worse on
-// the adversarial one).
+// without it), and the grasps are put in three groups, each in the network's order:
+// those that fit, then those across more object than the fingers open to
+// (demote_too_wide) or with something under a finger higher than its tip
+// (check_finger_clearance), then those on the bare table. Tried and left out: turning
+// only too-wide grasps, to the narrowest of all directions (207 against 210 of 400
+// static attempts); moving every grasp along its pads to the middle of an elongated
+// object (better on the household set, worse on the adversarial one).
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -25,6 +27,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/grasp_alignment.h"
 #include "ggtwin/grasp_centring.h"
+#include "ggtwin/grasp_clearance.h"
 #include "ggtwin/grasp_detector.h"
 #include "ggtwin/grasp_transforms.h"
 
@@ -90,6 +93,13 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     tips_.margin_m = p.get_double("tip_margin_m", tips_.margin_m);
     tips_.max_shift_m = p.get_double("tip_max_shift_m", tips_.max_shift_m);
     object_min_height_m_ = p.get_double("object_min_height_m", object_min_height_m_);
+    check_clearance_ = p.get_bool("check_finger_clearance", true);
+    centre_above_table_ = p.get_bool("centre_above_table", true);
+    clearance_.grasp_depth_m = p.get_double("clearance_grasp_depth_m", clearance_.grasp_depth_m);
+    clearance_.min_tool_z_m = p.get_double("clearance_min_tool_z_m", clearance_.min_tool_z_m);
+    clearance_.width_margin_m = p.get_double("clearance_width_margin_m", clearance_.width_margin_m);
+    clearance_.max_opening_m = p.get_double("clearance_max_opening_m", clearance_.max_opening_m);
+    clearance_.slack_m = p.get_double("clearance_slack_m", clearance_.slack_m);
     const int threads = static_cast<int>(p.get_int("threads", 2));
     if (crop_px_ <= 0) p.fail("crop_px", "must be positive");
     if (post_.peaks.max_peaks <= 0) p.fail("top_k", "must be positive");
@@ -108,6 +118,13 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     if (!(tips_.margin_m >= 0.0)) p.fail("tip_margin_m", "must not be negative");
     if (!(tips_.max_shift_m >= 0.0)) p.fail("tip_max_shift_m", "must not be negative");
     if (!(object_min_height_m_ >= 0.0)) p.fail("object_min_height_m", "must not be negative");
+    if (!(clearance_.grasp_depth_m >= 0.0))
+      p.fail("clearance_grasp_depth_m", "must not be negative");
+    if (!std::isfinite(clearance_.min_tool_z_m)) p.fail("clearance_min_tool_z_m", "must be finite");
+    if (!(clearance_.width_margin_m >= 0.0))
+      p.fail("clearance_width_margin_m", "must not be negative");
+    if (!(clearance_.max_opening_m > 0.0)) p.fail("clearance_max_opening_m", "must be positive");
+    if (!(clearance_.slack_m >= 0.0)) p.fail("clearance_slack_m", "must not be negative");
     // ModelError is an InputError: a bad weights file exits 2 in the CLI.
     const ggcnn::NetworkModel model = ggcnn::load_network_model(model_path, arch);
     arch_ = model.architecture;
@@ -146,13 +163,13 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     // Centring needs to know which way is up: a frame without a pose (the identity, as
     // from `ggtwin detect`) or one not looking down at a table keeps the paper's grasps.
     const bool looks_down = frame.T_base_camera.linear().col(2).z() < -0.5;
-    std::vector<bool> too_wide;
-    const bool geometry =
-        looks_down && (centre_on_depth_ || align_to_narrowest_ || shift_off_tips_);
+    std::vector<int> rank;  // 0: fits; 1: too wide or a finger lands on something; 2: table
+    const bool geometry = looks_down && (centre_on_depth_ || align_to_narrowest_ ||
+                                         shift_off_tips_ || check_clearance_);
     // Surface this little above the table is not object: the walks over an object lower
     // than the pads reach would otherwise take the table in.
     double floor_z_m = -std::numeric_limits<double>::infinity();
-    if (geometry && (align_to_narrowest_ || shift_off_tips_)) {
+    if (geometry) {
       if (const std::optional<double> table = ggtwin::table_height_m(surface, window.output_size))
         floor_z_m = *table + object_min_height_m_;
     }
@@ -170,7 +187,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
       ggtwin::WorldGrasp w =
           ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera);
       double used_depth_m = depth_m;
-      bool wide = false;
+      int r = 0;
       if (geometry) {
         const double px_per_m = frame.intrinsics.fx / window.scale() / depth_m;
         ggtwin::ImageGrasp grid = g;  // network pixels
@@ -199,12 +216,22 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
           w = s.world;
         }
         if (centre_on_depth_) {
+          ggtwin::CentringOptions co = centring_;
+          // Over an object lower than the pads reach (the cable's 16 mm coil) the walk
+          // would take the table in: every grasp too wide, none checked for clearance.
+          if (centre_above_table_) co.min_floor_z_m = floor_z_m;
           const ggtwin::CentredGrasp c =
-              ggtwin::centre_grasp_on_depth(grid, w, surface, px_per_m, centring_);
-          wide = c.extent_m > centring_.max_extent_m;
+              ggtwin::centre_grasp_on_depth(grid, w, surface, px_per_m, co);
+          if (demote_too_wide_ && c.extent_m > centring_.max_extent_m) r = 1;
           grid = c.image;
           w = c.world;
         }
+        if (check_clearance_ && r == 0 &&
+            ggtwin::finger_clearance(grid, w, surface, px_per_m, floor_z_m, clearance_).collides)
+          r = 1;
+        // Where every grasp on the object is flagged, a low-quality peak on the bare table
+        // would otherwise go first.
+        if (!(w.position_m.z() > floor_z_m)) r = 2;
         gi = in_frame(grid);
         used_depth_m =
             in.depth_m[det.map.index(static_cast<int>(grid.v_px), static_cast<int>(grid.u_px))];
@@ -212,11 +239,12 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
       det.image_grasps.push_back(gi);
       det.world_grasps.push_back(w);
       det.depth_m.push_back(used_depth_m);
-      too_wide.push_back(wide);
+      rank.push_back(r);
     }
-    // A grasp across more object than the fingers open to lands a finger on it: the
-    // ones that fit go first, each group in the network's order.
-    if (demote_too_wide_) ggtwin::move_flagged_grasps_last(det, too_wide);
+    // A grasp across more object than the fingers open to, or with something under a
+    // finger's footprint higher than its tip, lands a finger on the object: the others go
+    // first, then those, then grasps on the table, each group in the network's order.
+    ggtwin::order_grasps_by_rank(det, rank);
     det.stage_ms["grasps"] = ms_since(t3);
     det.stage_ms["total"] = ms_since(t0);
     return det;
@@ -233,6 +261,8 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
   ggtwin::CentringOptions centring_;
   ggtwin::AlignmentOptions alignment_;
   ggtwin::TipShiftOptions tips_;
+  bool check_clearance_ = true, centre_above_table_ = true;
+  ggtwin::FingerClearanceOptions clearance_;
   double object_min_height_m_ = 0.004;
 };
 

@@ -6,6 +6,7 @@
 
 #include "ggtwin/control_loop.h"
 #include "ggtwin/error.h"
+#include "ggtwin/grasp_servo.h"
 #include "ggtwin/npy.h"
 #include "ggtwin/rig.h"
 #include "ggtwin/seed_derivation.h"
@@ -206,9 +207,14 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
       try {
         GraspCollisionChecker checker(robot.model());
         checker.add_world(world, true);
-        const double opening = std::min(target->width_m + 0.015, rig.gripper().state().max_width_m);
+        // Where the controllers' defaults take the tool and how far they open (20 mm more
+        // than the grasp's width). They aim 50 mm below the surface point, at least 6 mm
+        // above the table (grasp_servo.h), but the descent stops where the palm, 45 mm
+        // above the tool point, meets the top: checked 2 mm short of that.
+        const double opening = std::min(target->width_m + 0.02, rig.gripper().state().max_width_m);
+        const double depth_m = std::min(kDefaultGraspDepth_m, 0.043);
         const GraspCollision c = checker.check_approach(
-            datagen::vertical_tool_pose(target->position_m - Eigen::Vector3d(0, 0, 0.02),
+            datagen::vertical_tool_pose(grasp_goal_position(target->position_m, depth_m, 0.006),
                                         target->angle_rad),
             opening, cfg.pregrasp_check_height_m);
         rec["fcl_approach"] = {{"collides", c.collides},
