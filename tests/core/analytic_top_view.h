@@ -24,8 +24,10 @@ struct Scene {
   double yaw_rad = M_PI / 6;                 // the bar's axis in the base frame
   Eigen::Vector3d half{0.06, 0.009, 0.009};  // bar; the cube sets its own
   double radius_m = 0.033;
-  // A second bar like the first, its centre this far off the first's (base x, y).
+  // A second bar, its centre this far off the first's (base x, y), on the table; as
+  // large as the first unless neighbour_half_m says otherwise.
   std::optional<Eigen::Vector2d> neighbour_m;
+  std::optional<Eigen::Vector3d> neighbour_half_m;
 
   // Base frame: x right, y up the image (the camera looks down, image v runs along -y).
   static Eigen::Vector3d ray(double col, double row) {
@@ -42,9 +44,11 @@ struct Scene {
     } else {
       const Eigen::Vector3d h = kind == Kind::cube ? Eigen::Vector3d(0.0125, 0.0125, 0.0125) : half;
       t = std::min(t, box_hit(o, d, Eigen::Vector3d(0, 0, h.z()), h));
-      if (neighbour_m && kind == Kind::bar)
-        t = std::min(t,
-                     box_hit(o, d, Eigen::Vector3d(neighbour_m->x(), neighbour_m->y(), h.z()), h));
+      if (neighbour_m && kind == Kind::bar) {
+        const Eigen::Vector3d nh = neighbour_half_m.value_or(h);
+        t = std::min(
+            t, box_hit(o, d, Eigen::Vector3d(neighbour_m->x(), neighbour_m->y(), nh.z()), nh));
+      }
     }
     return o + t * d;
   }

@@ -65,6 +65,32 @@ TEST(FingerClearance, ClearsABarBesideBeyondTheFinger) {
   EXPECT_FALSE(across_bar(s).collides);
 }
 
+TEST(FingerClearance, LetsFingersStoppedHighStillGripATallPart) {
+  // A 12 mm fin standing 40 mm with an 8 mm ledge beside it (a mug's handle over its
+  // body): the fingers stop on the ledge, 7 mm above their 1 mm goal, with 32 mm of fin
+  // between the pads above them.
+  Scene s = bar_with_neighbour(0.03);
+  s.half = Eigen::Vector3d(0.06, 0.006, 0.02);
+  s.neighbour_half_m = Eigen::Vector3d(0.06, 0.009, 0.004);
+  const ImageGrasp g = at(Eigen::Vector3d(0, 0, 0.04), s.yaw_rad + M_PI / 2);
+  const WorldGrasp w = world_of(s, g);
+  const FingerClearance strict = finger_clearance(g, w, s.lookup(), kPxPerM, kFloor_m, {});
+  EXPECT_TRUE(strict.collides) << "by default any stop above the tips collides";
+  EXPECT_NEAR(strict.excess_m, 0.007, 0.001);
+  FingerClearanceOptions grip;
+  grip.min_grip_m = 0.03;
+  EXPECT_FALSE(finger_clearance(g, w, s.lookup(), kPxPerM, kFloor_m, grip).collides);
+  grip.min_grip_m = 0.035;
+  EXPECT_TRUE(finger_clearance(g, w, s.lookup(), kPxPerM, kFloor_m, grip).collides);
+  // A finger on the bar beside, as high as the one grasped, leaves nothing to grip.
+  const Scene twin_bars = bar_with_neighbour(0.03);
+  const ImageGrasp h = at(Eigen::Vector3d(0, 0, 0.018), twin_bars.yaw_rad + M_PI / 2);
+  grip.min_grip_m = 0.001;
+  EXPECT_TRUE(
+      finger_clearance(h, world_of(twin_bars, h), twin_bars.lookup(), kPxPerM, kFloor_m, grip)
+          .collides);
+}
+
 // A ball, grasped at its top across its middle, as wide as it is.
 FingerClearance across_ball(double radius_m) {
   Scene s;

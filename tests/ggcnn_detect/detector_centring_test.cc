@@ -289,6 +289,7 @@ TEST(DetectorCentring, RefusesBadLimits) {
   EXPECT_THROW(ggcnn("{clearance_width_margin_m: -0.01}"), InputError);
   EXPECT_THROW(ggcnn("{clearance_max_opening_m: 0}"), InputError);
   EXPECT_THROW(ggcnn("{clearance_slack_m: -0.001}"), InputError);
+  EXPECT_THROW(ggcnn("{clearance_min_grip_m: -0.01}"), InputError);
   EXPECT_THROW(ggcnn("{check_finger_clearance: maybe}"), InputError);
 }
 

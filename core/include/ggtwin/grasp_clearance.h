@@ -30,6 +30,9 @@ struct FingerClearanceOptions {
   // The footprint grows by this outward and sideways, and surface this little above the
   // tip still lets it through (depth noise; a finger brushing an edge).
   double slack_m = 0.003;
+  // A finger that stops on something above its tip still grips where the grasp's
+  // surface point stands at least this far above where the tips stop (+inf: never).
+  double min_grip_m = std::numeric_limits<double>::infinity();
 };
 
 struct FingerClearance {

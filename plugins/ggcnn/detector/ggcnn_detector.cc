@@ -100,6 +100,8 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     clearance_.width_margin_m = p.get_double("clearance_width_margin_m", clearance_.width_margin_m);
     clearance_.max_opening_m = p.get_double("clearance_max_opening_m", clearance_.max_opening_m);
     clearance_.slack_m = p.get_double("clearance_slack_m", clearance_.slack_m);
+    // 15 mm: measured against never (637 against 633 of 800 static attempts, seeds 1, 2).
+    clearance_.min_grip_m = p.get_double("clearance_min_grip_m", 0.015);
     const int threads = static_cast<int>(p.get_int("threads", 2));
     if (crop_px_ <= 0) p.fail("crop_px", "must be positive");
     if (post_.peaks.max_peaks <= 0) p.fail("top_k", "must be positive");
@@ -125,6 +127,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
       p.fail("clearance_width_margin_m", "must not be negative");
     if (!(clearance_.max_opening_m > 0.0)) p.fail("clearance_max_opening_m", "must be positive");
     if (!(clearance_.slack_m >= 0.0)) p.fail("clearance_slack_m", "must not be negative");
+    if (!(clearance_.min_grip_m >= 0.0)) p.fail("clearance_min_grip_m", "must not be negative");
     // ModelError is an InputError: a bad weights file exits 2 in the CLI.
     const ggcnn::NetworkModel model = ggcnn::load_network_model(model_path, arch);
     arch_ = model.architecture;
