@@ -9,7 +9,8 @@ FingerClearance finger_clearance(const ImageGrasp& image, const WorldGrasp& worl
                                  const SurfaceLookup& surface, double px_per_m, double floor_z_m,
                                  const FingerClearanceOptions& o) {
   FingerClearance out;
-  if (!(px_per_m > 0.0)) return out;
+  // A grasp pixel without depth (px_per_m infinite) tells nothing about the fingers.
+  if (!(px_per_m > 0.0 && std::isfinite(px_per_m))) return out;
   const Eigen::Vector3d& c = world.position_m;
   const double tip_z =
       grasp_goal_position(c, o.grasp_depth_m, o.min_tool_z_m).z() - o.pad_below_tool_m;
@@ -23,8 +24,8 @@ FingerClearance finger_clearance(const ImageGrasp& image, const WorldGrasp& worl
   const Eigen::Vector3d axis(std::cos(world.angle_rad), std::sin(world.angle_rad), 0.0);
   const Eigen::Vector3d across(-axis.y(), axis.x(), 0.0);
   // The grid window around it: surface above the grasp's is nearer the camera and spans
-  // more pixels per metre, surface below fewer; half as much again either way covers a
-  // view within the camera's tilt.
+  // more pixels per metre, surface below fewer; a quarter less and 30 % more than at the
+  // grasp's depth cover the heights and the wrist camera's tilt met here.
   const Eigen::Vector2d dir(std::cos(image.angle_rad), -std::sin(image.angle_rad));  // (u, v)
   const Eigen::Vector2d side(-dir.y(), dir.x());
   const double s_lo = 0.75 * t_in * px_per_m, s_hi = 1.3 * t_out * px_per_m;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "analytic_top_view.h"
 
@@ -89,6 +90,19 @@ TEST(FingerClearance, LetsFingersStoppedHighStillGripATallPart) {
   EXPECT_TRUE(
       finger_clearance(h, world_of(twin_bars, h), twin_bars.lookup(), kPxPerM, kFloor_m, grip)
           .collides);
+}
+
+TEST(FingerClearance, ReturnsOnAGraspWithoutDepth) {
+  // The detector's pixels per metre come from the depth at the grasp: none there gives
+  // infinity (the closed loop met one in a heap); the scan must not run for ever.
+  const Scene s = bar_with_neighbour(0.03);
+  const ImageGrasp g = at(Eigen::Vector3d(0, 0, 0.018), s.yaw_rad + M_PI / 2);
+  for (const double px_per_m : {std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(), 0.0, -1.0}) {
+    const FingerClearance c =
+        finger_clearance(g, world_of(s, g), s.lookup(), px_per_m, kFloor_m, {});
+    EXPECT_FALSE(c.collides) << px_per_m;
+  }
 }
 
 // A ball, grasped at its top across its middle, as wide as it is.
