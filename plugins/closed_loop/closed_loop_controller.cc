@@ -56,8 +56,8 @@ class ClosedLoopController final : public ggtwin::Controller {
     width_freeze_depth_m_ = p.get_double("width_freeze_depth_m", 0.25);
     min_quality_ = p.get_double("min_quality", 0.2);
     grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m);
-    min_tool_z_m_ = p.get_double("min_tool_z_m", 0.006);
-    width_margin_m_ = p.get_double("width_margin_m", 0.02);
+    min_tool_z_m_ = p.get_double("min_tool_z_m", ggtwin::kDefaultMinToolZ_m);
+    width_margin_m_ = p.get_double("width_margin_m", ggtwin::kDefaultWidthMargin_m);
     finger_gain_ = p.get_double("finger_gain_per_s", 5.0);
     max_finger_mps_ = p.get_double("max_finger_mps", 0.1);
     close_force_n_ = p.get_double("close_force_n", 20.0);
@@ -204,8 +204,8 @@ class ClosedLoopController final : public ggtwin::Controller {
   int candidates_ = 3, average_over_ = 3;
   double min_quality_ = 0.2;
   double freeze_depth_m_ = 0.19, width_freeze_depth_m_ = 0.25,
-         grasp_depth_m_ = ggtwin::kDefaultGraspDepth_m, min_tool_z_m_ = 0.006;
-  double width_margin_m_ = 0.02, finger_gain_ = 5.0, max_finger_mps_ = 0.1;
+         grasp_depth_m_ = ggtwin::kDefaultGraspDepth_m, min_tool_z_m_ = ggtwin::kDefaultMinToolZ_m;
+  double width_margin_m_ = ggtwin::kDefaultWidthMargin_m, finger_gain_ = 5.0, max_finger_mps_ = 0.1;
   double close_force_n_ = 20.0, close_time_s_ = 0.8, max_wait_s_ = 2.0, max_approach_s_ = 12.0;
   double stop_force_n_ = 5.0;
   double tolerance_m_ = 0.003;

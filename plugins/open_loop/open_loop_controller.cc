@@ -54,8 +54,8 @@ class OpenLoopController final : public ggtwin::Controller {
     const auto& p = ctx.params;
     pregrasp_height_m_ = p.get_double("pregrasp_height_m", 0.17);
     grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m);
-    min_tool_z_m_ = p.get_double("min_tool_z_m", 0.006);
-    width_margin_m_ = p.get_double("width_margin_m", 0.02);
+    min_tool_z_m_ = p.get_double("min_tool_z_m", ggtwin::kDefaultMinToolZ_m);
+    width_margin_m_ = p.get_double("width_margin_m", ggtwin::kDefaultWidthMargin_m);
     gain_ = p.get_double("gain", 2.5);
     max_linear_mps_ = p.get_double("max_linear_mps", 0.15);
     max_yaw_radps_ = p.get_double("max_yaw_radps", 1.5);
@@ -176,8 +176,9 @@ class OpenLoopController final : public ggtwin::Controller {
   }
 
   double pregrasp_height_m_ = 0.17, grasp_depth_m_ = ggtwin::kDefaultGraspDepth_m,
-         min_tool_z_m_ = 0.006;
-  double width_margin_m_ = 0.02, gain_ = 2.5, max_linear_mps_ = 0.15, max_yaw_radps_ = 1.5;
+         min_tool_z_m_ = ggtwin::kDefaultMinToolZ_m;
+  double width_margin_m_ = ggtwin::kDefaultWidthMargin_m, gain_ = 2.5, max_linear_mps_ = 0.15,
+         max_yaw_radps_ = 1.5;
   double tolerance_m_ = 0.003, close_force_n_ = 20.0, close_time_s_ = 0.8, stop_force_n_ = 2.0;
   double max_wait_s_ = 2.0, max_approach_s_ = 12.0;
   Phase phase_ = Phase::wait_for_grasp;

@@ -19,8 +19,8 @@ struct FingerClearanceOptions {
   // The controllers' defaults: the tool goes grasp_depth_m below the grasp's surface
   // point, never below min_tool_z_m, and opens width_margin_m wider than the grasp.
   double grasp_depth_m = kDefaultGraspDepth_m;
-  double min_tool_z_m = 0.006;
-  double width_margin_m = 0.02;
+  double min_tool_z_m = kDefaultMinToolZ_m;
+  double width_margin_m = kDefaultWidthMargin_m;
   double max_opening_m = 0.07;  // sim_gripper's max_width_m (the paper's ~70 mm)
   // The KG-2 fingers (robots/mico_kg2.urdf): 12 mm thick along the closing axis, 22 mm
   // wide across it, their tips 5 mm past the tool point.

@@ -21,6 +21,12 @@ double grasp_yaw_error(const Eigen::Isometry3d& T_base_tool, double grasp_angle_
 // centring).
 inline constexpr double kDefaultGraspDepth_m = 0.05;
 
+// Both controllers' other defaults, which the detector's finger check and the trial
+// log's FCL hint must match: the tool never lower than `min_tool_z_m` (6 mm above the
+// table), the fingers opened `width_margin_m` (20 mm) wider than the grasp.
+inline constexpr double kDefaultMinToolZ_m = 0.006;
+inline constexpr double kDefaultWidthMargin_m = 0.02;
+
 // Where the tool frame (between the fingertips) must be to close on the surface point
 // `surface_m`: `depth_m` below it, never lower than `min_tool_z_m`.
 Eigen::Vector3d grasp_goal_position(const Eigen::Vector3d& surface_m, double depth_m,

@@ -211,11 +211,13 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
         // than the grasp's width). They aim 50 mm below the surface point, at least 6 mm
         // above the table (grasp_servo.h), but the descent stops where the palm, 45 mm
         // above the tool point, meets the top: checked 2 mm short of that.
-        const double opening = std::min(target->width_m + 0.02, rig.gripper().state().max_width_m);
+        const double opening =
+            std::min(target->width_m + kDefaultWidthMargin_m, rig.gripper().state().max_width_m);
         const double depth_m = std::min(kDefaultGraspDepth_m, 0.043);
         const GraspCollision c = checker.check_approach(
-            datagen::vertical_tool_pose(grasp_goal_position(target->position_m, depth_m, 0.006),
-                                        target->angle_rad),
+            datagen::vertical_tool_pose(
+                grasp_goal_position(target->position_m, depth_m, kDefaultMinToolZ_m),
+                target->angle_rad),
             opening, cfg.pregrasp_check_height_m);
         rec["fcl_approach"] = {{"collides", c.collides},
                                {"part", c.part},
