@@ -41,6 +41,10 @@ TEST(GraspRuns, TwoObjectsTwoAttemptsGiveTheSameTrialsTwiceAndOnOneOrTwoThreads)
       EXPECT_TRUE(t.contains(key)) << key;
     EXPECT_EQ(t["controller"], "closed_loop");
     EXPECT_EQ(t["sigma"], 0.0);
+    // A held block was gripped all the way up (the lift is about 30 cm).
+    if (t["success"].get<bool>()) {
+      EXPECT_GT(t["lift"]["held_to_m"].get<double>(), 0.05) << t;
+    }
   }
   std::ifstream sf(base / "a" / "summary.json");
   const Json s = Json::parse(sf);

@@ -12,6 +12,7 @@
 #include "ggtwin/seed_derivation.h"
 #include "ggtwin/sim/datagen/grasp_candidates.h"
 #include "ggtwin/sim/grasp_collision.h"
+#include "ggtwin/sim/lift_grip_watch.h"
 #include "ggtwin/sim/robot_registry.h"
 
 namespace ggtwin::sim {
@@ -159,6 +160,11 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   Json hints = Json::array();
   double min_tool_z = rig.arm().T_base_tool().translation().z();
   std::optional<DepthFrame> last_frame;
+  LiftGripWatch grip_watch;
+  const auto watch_grip = [&] {
+    const GripperState gs = rig.gripper().state();
+    grip_watch.update(rig.arm().T_base_tool().translation().z(), gs.in_contact, gs.grip_force_n);
+  };
   while (true) {
     const double t = world.clock().now_s() - t0;
     if (t > cfg.max_attempt_s) {
@@ -245,12 +251,14 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
       if (r.command.stage == AttemptStage::close) closed = true;
       if (r.command.stage == AttemptStage::lift && !lift_started) {
         world.begin_lift_test(fingers);
+        grip_watch.start(rig.arm().T_base_tool().translation().z());
         lift_started = true;
       }
       stage = r.command.stage;
     }
     if (stage == AttemptStage::close && r.command.gave_up_reason.empty())
       contact_during_close = contact_during_close || rig.gripper().state().in_contact;
+    if (lift_started) watch_grip();
     if (r.command.finished) {
       finished = true;
       gave_up = r.command.gave_up_reason;
@@ -260,7 +268,10 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   // Hold at the top before judging, as a person would watch the lifted object.
   if (finished && gave_up.empty() && lift_started) {
     const double t_hold = world.clock().now_s() + cfg.lift_hold_s;
-    while (world.clock().now_s() < t_hold) loop.cycle();
+    while (world.clock().now_s() < t_hold) {
+      loop.cycle();
+      watch_grip();
+    }
   }
   AttemptState out;
   LiftOutcome lift;
@@ -279,6 +290,11 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   if (lift_started && !lift.success && lift.touches_left != lift.touches_right)
     hints.push_back("one finger only");
   if (lift_started && !lift.success && lift.slip_m > 0.01) hints.push_back("slip during lift");
+  // Held for part of the lift, then lost (1 cm: more than the squeeze's settling).
+  if (lift_started && !lift.success && !grip_watch.gripping() && grip_watch.held_to_m() > 0.01) {
+    hints.push_back("dropped during lift, after " +
+                    std::to_string(std::lround(1000.0 * grip_watch.held_to_m())) + " mm");
+  }
   rec["success"] = out.success;
   rec["outcome"] = outcome;
   rec["hints"] = hints;
@@ -319,7 +335,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
                  {"lift_m", lift.lift_m},
                  {"slip_m", lift.slip_m},
                  {"force_left_n", lift.force_left_n},
-                 {"force_right_n", lift.force_right_n}};
+                 {"force_right_n", lift.force_right_n},
+                 {"held_to_m", grip_watch.held_to_m()}};
   rec["trace"] = {{"frames", frames},
                   {"detections", detections},
                   {"unusable_frames", unusable},
