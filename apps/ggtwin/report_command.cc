@@ -199,7 +199,15 @@ int run_report(const std::filesystem::path& dir) {
   h << "<h2>Why attempts failed</h2>\n<table><tr><th>outcome</th><th>attempts</th></tr>\n";
   for (const auto& [k, n] : s["failure_outcomes"].items())
     h << "<tr><td>" << html_escape(k) << "</td><td>" << n << "</td></tr>\n";
-  h << "</table>\n<h2>Failed attempts</h2>\n";
+  h << "</table>\n";
+  if (s.contains("failure_hints") && !s["failure_hints"].empty()) {
+    h << "<h2>What the physics says of them</h2>\n<table><tr><th>hint</th><th>failed attempts "
+         "with it</th></tr>\n";
+    for (const auto& [k, n] : s["failure_hints"].items())
+      h << "<tr><td>" << html_escape(k) << "</td><td>" << n << "</td></tr>\n";
+    h << "</table>\n";
+  }
+  h << "<h2>Failed attempts</h2>\n";
   int shown = 0;
   for (const Json& t : trials) {
     if (t.value("success", true)) continue;

@@ -43,13 +43,16 @@ std::string cell(const Json& t) {
   return buf;
 }
 
+// A hint's kind: its text before the details (": part with object", ", after N mm").
+std::string hint_kind(const std::string& hint) { return hint.substr(0, hint.find_first_of(":,")); }
+
 }  // namespace
 
 Json summarize_trials(const std::vector<Json>& records, const SummaryInputs& in) {
   Tally all;
   std::map<std::string, Tally> per_object, per_sigma, per_controller;
   std::map<std::string, std::map<std::string, Tally>> per_controller_sigma, per_controller_object;
-  std::map<std::string, std::int64_t> outcomes;
+  std::map<std::string, std::int64_t> outcomes, hint_kinds;
   double sim_time_s = 0.0, attempt_wall_s = 0.0, detect_ms = 0.0;
   std::int64_t frames = 0, detections = 0;
   std::set<std::int64_t> runs;
@@ -64,7 +67,15 @@ Json summarize_trials(const std::vector<Json>& records, const SummaryInputs& in)
     per_controller[ctrl].add(ok);
     per_controller_sigma[ctrl][sigma].add(ok);
     per_controller_object[ctrl][object].add(ok);
-    if (!ok) ++outcomes[r.value("outcome", "?")];
+    if (!ok) {
+      ++outcomes[r.value("outcome", "?")];
+      // Each kind once per attempt: attempts with it, not hints.
+      std::set<std::string> kinds;
+      if (r.contains("hints"))
+        for (const Json& h : r["hints"])
+          if (h.is_string()) kinds.insert(hint_kind(h.get<std::string>()));
+      for (const std::string& k : kinds) ++hint_kinds[k];
+    }
     if (r.contains("trace")) {
       sim_time_s += r["trace"].value("sim_time_s", 0.0);
       frames += r["trace"].value("frames", 0);
@@ -97,6 +108,8 @@ Json summarize_trials(const std::vector<Json>& records, const SummaryInputs& in)
     for (const auto& [k, t] : m) s["per_controller_object"][c][k] = t.json();
   s["failure_outcomes"] = Json::object();
   for (const auto& [k, n] : outcomes) s["failure_outcomes"][k] = n;
+  s["failure_hints"] = Json::object();
+  for (const auto& [k, n] : hint_kinds) s["failure_hints"][k] = n;
   return s;
 }
 
