@@ -35,6 +35,7 @@ TEST(GraspRuns, TwoObjectsTwoAttemptsGiveTheSameTrialsTwiceAndOnOneOrTwoThreads)
   ASSERT_EQ(ta.size(), 4u);  // 2 objects x 2 attempts
   EXPECT_EQ(ta, trials_without_timing(base / "b"));
   EXPECT_EQ(ta, trials_without_timing(base / "c"));
+  int held = 0;
   for (const Json& t : read_trials(base / "a")) {
     for (const char* key : {"protocol", "object", "controller", "sigma", "attempt", "success",
                             "placement", "grasp", "trace", "outcome", "hints", "timing"})
@@ -43,9 +44,11 @@ TEST(GraspRuns, TwoObjectsTwoAttemptsGiveTheSameTrialsTwiceAndOnOneOrTwoThreads)
     EXPECT_EQ(t["sigma"], 0.0);
     // A held block was gripped all the way up (the lift is about 30 cm).
     if (t["success"].get<bool>()) {
+      ++held;
       EXPECT_GT(t["lift"]["held_to_m"].get<double>(), 0.05) << t;
     }
   }
+  EXPECT_GT(held, 0) << "no block held: the held_to_m check saw nothing";
   std::ifstream sf(base / "a" / "summary.json");
   const Json s = Json::parse(sf);
   for (const char* key : {"trials", "successes", "success_rate", "sim_time_s", "wall_time_s",
