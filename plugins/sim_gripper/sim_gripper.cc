@@ -8,8 +8,10 @@
 // world's solver did not converge at 50 iterations; at 200 the force-limited squeeze
 // alone held more (static household 87 + 81 of 240 against 82 + 69 with the ratchet).
 // Contact and grip force come from the contact manifolds of the finger colliders
-// (the previous physics step).
+// (the previous physics step). The pads' contacts persist until the bodies drift
+// `pad_contact_breaking_m` apart (see NOTES.md, "Grips lost in mid-lift").
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -96,6 +98,15 @@ class SimGripper final : public ggtwin::Gripper {
     const double spin = p.get_double("finger_spinning_friction_m", 0.005);
     if (!(spin >= 0.0)) p.fail("finger_spinning_friction_m", "must not be negative");
     non_backdrivable_ = p.get_bool("non_backdrivable", false);
+    // Bullet's float GJK misjudges millimetre shapes turned off the world's axes (its
+    // tolerances are absolute, made for bodies of 5 cm and more): a pad squeezing a
+    // cylinder or a face often gets no fresh contact point for seconds, and the grip
+    // lives on the points made while closing. Bullet drops those once the bodies drift
+    // by the manifold's breaking threshold (2 % of the smaller shape's size, 0.56 mm for
+    // a pad), and a held object falls in mid-lift. A rubber pad does not let go so.
+    pad_contact_breaking_m_ = p.get_double("pad_contact_breaking_m", 0.004);
+    if (!(pad_contact_breaking_m_ >= 0.0 && pad_contact_breaking_m_ <= 0.02))
+      p.fail("pad_contact_breaking_m", "must be in [0, 0.02] m");
     for (int k = 0; k < 2; ++k) {
       robot_->set_link_friction(link_[k], friction);
       robot_->set_link_spinning_friction(link_[k], spin);
@@ -162,6 +173,7 @@ class SimGripper final : public ggtwin::Gripper {
   void sense(double dt_s) {
     const std::vector<const btCollisionObject*> finger = {robot_->collider(link_[0]),
                                                           robot_->collider(link_[1])};
+    hold_pad_contacts(finger);
     contact_[0] = contact_[1] = false;
     force_[0] = force_[1] = 0.0;
     ggtwin::sim::for_each_outside_contact(
@@ -172,6 +184,19 @@ class SimGripper final : public ggtwin::Gripper {
           contact_[k] = true;
           force_[k] += static_cast<double>(c.point->getAppliedImpulse()) / dt_s;
         });
+  }
+  // Raises the breaking threshold of every manifold of a finger (Bullet sets it when a
+  // pair first overlaps; a threshold only ever widens here).
+  void hold_pad_contacts(const std::vector<const btCollisionObject*>& finger) const {
+    const auto threshold = static_cast<btScalar>(pad_contact_breaking_m_);
+    btDispatcher& d = *world_->dynamics().getDispatcher();
+    for (int m = 0; m < d.getNumManifolds(); ++m) {
+      btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+      const bool ours = pm->getBody0() == finger[0] || pm->getBody0() == finger[1] ||
+                        pm->getBody1() == finger[0] || pm->getBody1() == finger[1];
+      if (ours && pm->getContactBreakingThreshold() < threshold)
+        pm->setContactBreakingThreshold(threshold);
+    }
   }
   void release() {
     if (world_ == nullptr) return;
@@ -185,7 +210,7 @@ class SimGripper final : public ggtwin::Gripper {
   std::shared_ptr<ggtwin::sim::RobotMultiBody> robot_;
   int dof_[2] = {0, 0}, link_[2] = {0, 0};
   double max_width_m_ = 0.07, max_rate_mps_ = 0.1, max_force_n_ = 40.0, force_n_ = 20.0;
-  double gain_per_s_ = 20.0, contact_distance_m_ = 0.002;
+  double gain_per_s_ = 20.0, contact_distance_m_ = 0.002, pad_contact_breaking_m_ = 0.004;
   double target_m_ = 0.07, rate_mps_ = 0.0;
   bool velocity_mode_ = false;
   bool contact_[2] = {false, false};

@@ -1,9 +1,13 @@
 // The arm's KG-2 fingers hold household items in good top-down grasps through a 10 cm
 // lift: the marker (a cylinder on its side) closed across it anywhere near its centre
 // of mass, the golf ball, the toothbrush, the die however it is turned. Without pad
-// torsional friction the marker drops out in most of the same grasps.
+// torsional friction the marker drops out of about half the same grasps.
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -53,11 +57,54 @@ TEST(FingerHold, HoldsTheMarkerAlongMostOfItsLength) {
 }
 
 // Two point contacts: the marker swings about the closing axis on the lift and drops
-// out in most of the same grasps.
-TEST(FingerHoldWithoutPadModel, DropsTheMarkerInMostGrasps) {
+// out of about half the same grasps (5 of 9 held; 3 of 9 while Bullet still dropped the
+// pads' contacts after 0.56 mm of drift).
+TEST(FingerHoldWithoutPadModel, DropsTheMarkerInAboutHalfTheGrasps) {
   const int held = marker_holds("{plugin: sim_gripper, finger_spinning_friction_m: 0.0}");
   std::printf("marker held in %d of 9 grasps without the pad model\n", held);
-  EXPECT_LE(held, 4);
+  EXPECT_LE(held, 5);
+}
+
+// The breaking threshold of the pads' contact manifolds after closing on the marker,
+// the smallest over the manifolds that hold points (0 if none do).
+double pad_breaking_threshold_m(const std::string& gripper) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.15), "", gripper);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.45, 0.0, 0.03);
+  s.world().add_object(household("marker"), T);
+  s.run(1.0);
+  s.move_to_z(0.0095, 0.05);
+  s.rig().gripper().command_width(0.0, 20.0);
+  s.run(0.8);
+  const auto f = s.fingers();
+  btDispatcher& d = *s.world().dynamics().getDispatcher();
+  double smallest = 0.0;
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    const auto finger = [&f](const btCollisionObject* o) {
+      return std::find(f.left.begin(), f.left.end(), o) != f.left.end() ||
+             std::find(f.right.begin(), f.right.end(), o) != f.right.end();
+    };
+    if (pm->getNumContacts() == 0 || !(finger(pm->getBody0()) || finger(pm->getBody1()))) continue;
+    const double t = static_cast<double>(pm->getContactBreakingThreshold());
+    smallest = smallest == 0.0 ? t : std::min(smallest, t);
+  }
+  return smallest;
+}
+
+// Bullet's float GJK often finds no contact between millimetre shapes off the world's
+// axes (tests/sim_world/bullet_gjk_scale_test.cc), so a squeezed grip rests on the
+// points made while closing; the gripper keeps them until the bodies drift 4 mm, not
+// Bullet's 0.56 mm for a pad (plugins/sim_gripper/NOTES.md).
+TEST(FingerHold, PadContactsPersistToTheConfiguredDrift) {
+  EXPECT_NEAR(pad_breaking_threshold_m("sim_gripper"), 0.004, 1e-9);
+  EXPECT_NEAR(pad_breaking_threshold_m("{plugin: sim_gripper, pad_contact_breaking_m: 0.002}"),
+              0.002, 1e-9);
+  const double bullet =
+      pad_breaking_threshold_m("{plugin: sim_gripper, pad_contact_breaking_m: 0}");
+  EXPECT_GT(bullet, 0.0);
+  EXPECT_LT(bullet, 0.001);
 }
 
 TEST(FingerHold, HoldsTheGolfBallAndTheToothbrush) {
