@@ -85,11 +85,18 @@ class SimArm final : public ggtwin::Arm {
     limits.max_angular_radps = p.get_double("max_angular_radps", limits.max_angular_radps);
     limits.damping = p.get_double("damping", limits.damping);
     limits.pose_gain_per_s = p.get_double("pose_gain_per_s", limits.pose_gain_per_s);
+    limits.max_reference_lead_m = p.get_double("max_reference_lead_m", limits.max_reference_lead_m);
+    limits.max_reference_lead_rad =
+        p.get_double("max_reference_lead_rad", limits.max_reference_lead_rad);
     limits.gravity_compensation = p.get_bool("gravity_compensation", true);
     if (!(limits.max_linear_mps > 0.0)) p.fail("max_linear_mps", "must be positive");
     if (!(limits.max_angular_radps > 0.0)) p.fail("max_angular_radps", "must be positive");
     if (!(limits.damping >= 0.0)) p.fail("damping", "must not be negative");
     if (!(limits.pose_gain_per_s >= 0.0)) p.fail("pose_gain_per_s", "must not be negative");
+    if (!(limits.max_reference_lead_m >= 0.0))
+      p.fail("max_reference_lead_m", "must not be negative (0: unbounded)");
+    if (!(limits.max_reference_lead_rad >= 0.0))
+      p.fail("max_reference_lead_rad", "must not be negative (0: unbounded)");
     const std::string tool_link = p.get_string("tool_link", "tool_frame");
     const std::string camera_link = p.get_string("camera_link", "camera_optical_frame");
 

@@ -1,8 +1,10 @@
 // Cartesian velocity control of the simulated Mico: a commanded tool twist held for 1 s
-// in a Bullet world moves the tool about as commanded, within the velocity limits.
+// in a Bullet world moves the tool about as commanded, within the velocity limits, and a
+// zero twist stops the tool where it is, even after something held it back.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "bare_bullet_world.h"
 #include "ggtwin/sim/robot_arm_control.h"
@@ -101,6 +103,42 @@ TEST_F(ArmVelocityControl, TwistBeyondTheCartesianLimitIsClipped) {
       << robot.positions().transpose() << " lo " << model.lower_limits().transpose() << " hi "
       << model.upper_limits().transpose();
   EXPECT_LT(moved.head<2>().norm(), 0.005);
+}
+
+// A descent blocked by a plate for 1 s, then the plate gone (an object that gave way, a
+// finger that slid off it) and a zero twist: the tool stays within the reference's lead
+// of where it was stopped. An unbounded reference ran 50 mm ahead and took the tool
+// after it: the twin's fingers went 20 mm into objects after a descent stopped on them.
+TEST_F(ArmVelocityControl, ZeroTwistAfterABlockedDescentStopsTheTool) {
+  auto run_blocked_descent = [this](double max_lead_m) {
+    SetUp();
+    btBoxShape plate_shape(btVector3(0.05f, 0.05f, 0.01f));
+    btRigidBody plate(0.0f, nullptr, &plate_shape);
+    const Eigen::Vector3d p0 = robot.T_world_link(tool).translation();
+    plate.setWorldTransform(
+        btTransform(btQuaternion::getIdentity(),
+                    btVector3(static_cast<btScalar>(p0.x()), static_cast<btScalar>(p0.y()),
+                              static_cast<btScalar>(p0.z() - 0.05))));
+    w.world.addRigidBody(&plate);
+    ggtwin::sim::ArmControlLimits limits;
+    limits.max_reference_lead_m = max_lead_m;
+    ggtwin::sim::ArmVelocityController arm(robot, tool, limits);
+    ggtwin::Twist down;
+    down.linear_mps = Eigen::Vector3d(0, 0, -0.05);
+    arm.command(down);
+    run(arm, 2.0);  // contact after about 0.7 s
+    const double stopped_z = robot.T_world_link(tool).translation().z();
+    w.world.removeRigidBody(&plate);
+    arm.command(ggtwin::Twist::zero());
+    run(arm, 1.0);
+    return std::pair{p0.z() - stopped_z, stopped_z - robot.T_world_link(tool).translation().z()};
+  };
+  const auto [descended_m, sank_m] = run_blocked_descent(0.001);
+  EXPECT_LT(descended_m, 0.05);  // the plate held the tool back
+  EXPECT_LT(std::abs(sank_m), 0.002) << "descended " << descended_m;
+  const auto [unbounded_descended_m, unbounded_sank_m] = run_blocked_descent(0.0);
+  EXPECT_LT(unbounded_descended_m, 0.05);
+  EXPECT_GT(unbounded_sank_m, 0.02) << "the unbounded reference no longer runs ahead";
 }
 
 }  // namespace

@@ -126,6 +126,21 @@ void ArmVelocityController::command(const Twist& v) {
   command_.angular_radps = clip_norm(v.angular_radps, limits_.max_angular_radps);
 }
 
+void ArmVelocityController::bound_reference_lead(const Eigen::Isometry3d& T_world_tool) {
+  const Eigen::Vector3d lead = T_world_reference_.translation() - T_world_tool.translation();
+  const double lead_m = lead.norm();
+  if (limits_.max_reference_lead_m > 0.0 && lead_m > limits_.max_reference_lead_m) {
+    T_world_reference_.translation() =
+        T_world_tool.translation() + lead * (limits_.max_reference_lead_m / lead_m);
+  }
+  const Eigen::AngleAxisd turn(T_world_reference_.linear() * T_world_tool.linear().transpose());
+  if (limits_.max_reference_lead_rad > 0.0 && turn.angle() > limits_.max_reference_lead_rad) {
+    T_world_reference_.linear() =
+        Eigen::AngleAxisd(limits_.max_reference_lead_rad, turn.axis()).toRotationMatrix() *
+        T_world_tool.linear();
+  }
+}
+
 void ArmVelocityController::step(double dt_s) {
   const RobotModel& model = robot_.model();
   const Eigen::VectorXd q = robot_.positions();
@@ -144,6 +159,7 @@ void ArmVelocityController::step(double dt_s) {
                                       .normalized()
                                       .toRotationMatrix();
   }
+  bound_reference_lead(T_now);
   const Eigen::Matrix<double, 6, 1> e = pose_error(T_now, T_world_reference_);
   Eigen::Matrix<double, 6, 1> v;
   v.head<3>() =

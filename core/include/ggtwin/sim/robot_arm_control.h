@@ -29,6 +29,13 @@ struct ArmControlLimits {
   // pose_gain * (reference - actual) so that gravity sag and solver drift do not
   // accumulate (1/s). 0 disables the correction.
   double pose_gain_per_s = 10.0;
+  // How far the reference may run ahead of the tool (m, rad). A tool held back by
+  // contact would otherwise let it run on, and a zero twist after the contact would
+  // still drive the tool that far on: 20 mm into an object after a descent stopped on
+  // it, the pads into the table after one that stopped 3 mm above its goal. A real
+  // arm's Cartesian velocity mode stops where it is. 0 leaves the lead unbounded.
+  double max_reference_lead_m = 0.001;
+  double max_reference_lead_rad = 0.02;
   // Feed-forward gravity torques on every joint each step (RobotMultiBody::
   // compensate_gravity): without them the motors, solved iteratively, sag against
   // gravity and upward motion lags (28 of 50 mm in 1 s).
@@ -75,6 +82,9 @@ class ArmVelocityController {
   [[nodiscard]] Eigen::Isometry3d T_world_tool() const { return robot_.T_world_link(tool_link_); }
 
  private:
+  // Pulls the reference back to within the limits' lead of the tool.
+  void bound_reference_lead(const Eigen::Isometry3d& T_world_tool);
+
   RobotMultiBody& robot_;
   int tool_link_;
   ArmControlLimits limits_;
