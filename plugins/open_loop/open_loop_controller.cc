@@ -2,9 +2,13 @@
 // frame, move to a pre-grasp pose `pregrasp_height_m` above it with the gripper
 // aligned and opened, descend until the grasp pose is reached or contact is felt,
 // close, lift back to the start height. Velocities are proportional to the pose
-// error and clipped. After the first grasp it looks at no more frames.
+// error and clipped. After the first grasp it looks at no more frames. With
+// `view_tool_z_m` it first moves the tool straight up or down to that height and looks
+// from there: the paper's open loop looks from 350 mm above the table, its closed loop
+// starts from 400 mm, and one scenario runs both from one start pose.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "ggtwin/controller.h"
 #include "ggtwin/error.h"
@@ -15,10 +19,12 @@ namespace {
 
 using ggtwin::AttemptStage;
 
-enum class Phase { wait_for_grasp, pregrasp, descend, close, lift, done };
+enum class Phase { view, wait_for_grasp, pregrasp, descend, close, lift, done };
 
 const char* phase_name(Phase p) {
   switch (p) {
+    case Phase::view:
+      return "view";
     case Phase::wait_for_grasp:
       return "wait_for_grasp";
     case Phase::pregrasp:
@@ -65,14 +71,17 @@ class OpenLoopController final : public ggtwin::Controller {
     close_time_s_ = p.get_double("close_time_s", 0.8);
     max_wait_s_ = p.get_double("max_wait_s", 2.0);
     max_approach_s_ = p.get_double("max_approach_s", 12.0);
+    if (p.has("view_tool_z_m")) view_tool_z_m_ = p.get_double("view_tool_z_m", 0.0);
     if (!(gain_ > 0.0)) p.fail("gain", "must be positive");
     if (!(tolerance_m_ > 0.0)) p.fail("tolerance_m", "must be positive");
     if (grasp_depth_m_ < 0.0) p.fail("grasp_depth_m", "must be >= 0");
     if (!(stop_force_n_ > 0.0)) p.fail("stop_force_n", "must be positive");
+    if (view_tool_z_m_ && !(*view_tool_z_m_ > 0.0 && std::isfinite(*view_tool_z_m_)))
+      p.fail("view_tool_z_m", "must be a positive height (m)");
   }
 
   void begin_attempt(std::uint64_t /*seed*/) override {
-    phase_ = Phase::wait_for_grasp;
+    phase_ = view_tool_z_m_ ? Phase::view : Phase::wait_for_grasp;
     have_start_ = false;
     gave_up_.clear();
   }
@@ -80,12 +89,24 @@ class OpenLoopController final : public ggtwin::Controller {
   ggtwin::ControlCommand update(const ggtwin::Observation& obs) override {
     if (!have_start_) {
       start_height_m_ = obs.T_base_tool.translation().z();
+      start_xy_m_ = obs.T_base_tool.translation().head<2>();
       start_time_s_ = obs.time_s;
       have_start_ = true;
     }
     ggtwin::ControlCommand cmd;
     const Eigen::Vector3d p = obs.T_base_tool.translation();
     switch (phase_) {
+      case Phase::view: {
+        const Eigen::Vector3d view(start_xy_m_.x(), start_xy_m_.y(), *view_tool_z_m_);
+        cmd = servo_position(obs, view);
+        if ((view - p).norm() < tolerance_m_) {
+          phase_ = Phase::wait_for_grasp;
+          start_time_s_ = obs.time_s;  // max_wait_s counts from the view pose
+        } else if (obs.time_s - start_time_s_ > max_approach_s_) {
+          give_up("view pose not reached");
+        }
+        break;
+      }
       case Phase::wait_for_grasp:
         if (obs.detection != nullptr && !obs.detection->world_grasps.empty()) {
           target_ = obs.detection->world_grasps.front();
@@ -162,13 +183,20 @@ class OpenLoopController final : public ggtwin::Controller {
     cmd.gripper_value = std::clamp(target_.width_m + width_margin_m_, 0.0, obs.gripper.max_width_m);
   }
 
-  [[nodiscard]] ggtwin::ControlCommand servo(const ggtwin::Observation& obs,
-                                             const Eigen::Vector3d& goal) const {
+  // Towards `goal` without turning.
+  [[nodiscard]] ggtwin::ControlCommand servo_position(const ggtwin::Observation& obs,
+                                                      const Eigen::Vector3d& goal) const {
     ggtwin::ControlCommand cmd;
     Eigen::Vector3d v = gain_ * (goal - obs.T_base_tool.translation());
     const double n = v.norm();
     if (n > max_linear_mps_) v *= max_linear_mps_ / n;
     cmd.v_base_tool.linear_mps = v;
+    return cmd;
+  }
+
+  [[nodiscard]] ggtwin::ControlCommand servo(const ggtwin::Observation& obs,
+                                             const Eigen::Vector3d& goal) const {
+    ggtwin::ControlCommand cmd = servo_position(obs, goal);
     cmd.v_base_tool.angular_radps.z() =
         std::clamp(gain_ * ggtwin::grasp_yaw_error(obs.T_base_tool, target_.angle_rad),
                    -max_yaw_radps_, max_yaw_radps_);
@@ -181,6 +209,8 @@ class OpenLoopController final : public ggtwin::Controller {
          max_yaw_radps_ = 1.5;
   double tolerance_m_ = 0.003, close_force_n_ = 20.0, close_time_s_ = 0.8, stop_force_n_ = 2.0;
   double max_wait_s_ = 2.0, max_approach_s_ = 12.0;
+  std::optional<double> view_tool_z_m_;
+  Eigen::Vector2d start_xy_m_ = Eigen::Vector2d::Zero();
   Phase phase_ = Phase::wait_for_grasp;
   ggtwin::WorldGrasp target_;
   ggtwin::ImageGrasp target_px_;

@@ -1,7 +1,7 @@
 // The grasp-experiment runner end to end through the CLI, in the real twin (Bullet,
 // EGL-rendered SR300, sim Mico + KG-2): determinism whatever the thread count,
 // resuming a killed run, refusing a foreign --out, the dynamic protocol's movement
-// and the closed loop following it, and the report page.
+// and the closed loop following it, the open loop's view height, and the report page.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -145,6 +145,34 @@ TEST(GraspRuns, TheClosedLoopFollowsAnObjectMovedDuringTheAttempt) {
                        tool[1].get<double>() - placed[1].get<double>()),
             0.08)
       << "the tool closed where the block used to be";
+}
+
+// The paper's open loop looks from 350 mm above the table, its closed loop starts from
+// 400 mm: with view_tool_z_m the open loop first moves straight down to its view.
+TEST(GraspRuns, TheOpenLoopLooksFromItsViewHeight) {
+  auto camera_z_of_grasp = [](const std::string& name, const std::string& controllers) {
+    const auto scenario = write_scenario(name, blocks_scenario("static", controllers, 1));
+    const auto out = scenario.parent_path() / "out";
+    const auto r = run_ggtwin(run_args(scenario, out, 1) + " --objects block");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto trials = read_trials(out);
+    if (trials.size() != 1u) return std::pair{0.0, std::string("no trial")};
+    const Json& t = trials[0];
+    return std::pair{t["grasp"]["frame_T_base_camera"]["xyz_m"][2].get<double>(),
+                     t["trace"]["phases"][0]["phase"].get<std::string>()};
+  };
+  const auto [start_z_m, start_phase] = camera_z_of_grasp("view_start", "[open_loop]");
+  EXPECT_NEAR(start_z_m, 0.40, 0.005);
+  EXPECT_NE(start_phase, "view");
+  const auto [view_z_m, view_phase] =
+      camera_z_of_grasp("view_low", "{open_loop: {view_tool_z_m: 0.27}}");
+  EXPECT_NEAR(view_z_m, 0.35, 0.005);
+  EXPECT_EQ(view_phase, "view");
+  const auto bad =
+      write_scenario("view_bad", blocks_scenario("static", "{open_loop: {view_tool_z_m: -1}}", 1));
+  const auto b = run_ggtwin(run_args(bad, bad.parent_path() / "out", 1));
+  EXPECT_EQ(b.exit_code, 2) << b.output;
+  EXPECT_NE(b.output.find("view_tool_z_m"), std::string::npos) << b.output;
 }
 
 TEST(GraspRuns, ReportWritesAPageWithTableAndPlot) {
