@@ -2,6 +2,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "ggtwin/error.h"
@@ -63,6 +64,32 @@ TEST(Friction, ABallSpunOnTheTableComesToRest) {
                                  << " rad/s";
   EXPECT_NEAR((world.objects().front().T_base_object.translation() - T.translation()).norm(), 0.0,
               0.005);
+}
+
+ObjectSpec one_object(const std::string& entry_yaml) {
+  return parse_object_manifest("set: t\nobjects:\n  - name: o\n" + entry_yaml, "t.yaml", ".")
+      .objects.front();
+}
+
+// A ball rolling at 10 mm/s without rolling resistance never comes to rest. Bullet's
+// default sleeping (after 2 s under 0.8 m/s) froze it there and settle() reported a world
+// at rest; the first touch woke it, still rolling. So a box drop had left a vase rolling
+// and a clamp rocking on its end, and they went on in the middle of static attempts.
+TEST(Settling, ABodyStillRollingIsNotPutToSleep) {
+  BulletWorld world;
+  const ObjectSpec ball = one_object(
+      "    mass_kg: 0.05\n    rolling_friction_m: 0\n    parts:\n"
+      "      - sphere: {radius_m: 0.02}\n");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.40, 0.0, world.table_top_z_m() + 0.02);
+  world.add_object(ball, T);
+  auto* body = const_cast<btRigidBody*>(btRigidBody::upcast(world.objects().front().body));
+  body->activate(true);
+  body->setLinearVelocity(btVector3(0.01f, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0.01f / 0.02f, 0));
+  EXPECT_FALSE(world.settle(3.0));
+  EXPECT_NE(body->getActivationState(), ISLAND_SLEEPING);
+  EXPECT_GT(body->getLinearVelocity().length(), 0.008f);
 }
 
 TEST(Perturbation, MovesAnObjectByTheAskedTranslationAndRotation) {

@@ -21,6 +21,10 @@ namespace {
 
 btScalar s(double v) { return static_cast<btScalar>(v); }
 
+// A body slower than both is at rest (settle(), and Bullet's sleeping).
+constexpr double kRestLinear_mps = 0.005;
+constexpr double kRestAngular_radps = 0.05;
+
 // FNV-1a over raw bytes.
 struct Hasher {
   std::uint64_t h = 1469598103934665603ull;
@@ -282,6 +286,12 @@ int BulletWorld::add_object(const ObjectSpec& spec, const Eigen::Isometry3d& T_b
   ci.m_rollingFriction = against_table(spec.rolling_friction);
   ci.m_spinningFriction = against_table(spec.spinning_friction);
   ci.m_restitution = s(spec.restitution);
+  // Bullet's default puts a body to sleep after 2 s under 0.8 m/s and 1 rad/s: a clamp
+  // balanced on its end, or a vase still rolling, froze there and went on (toppled,
+  // rolled) only once the arm's links came near and woke it, in the middle of a static
+  // attempt. Asleep now means at rest by at_rest()'s measure for those 2 s.
+  ci.m_linearSleepingThreshold = s(kRestLinear_mps);
+  ci.m_angularSleepingThreshold = s(kRestAngular_radps);
   b->rigid = std::make_unique<btRigidBody>(ci);
   // Small objects: continuous collision against tunnelling through the table or fingers.
   b->rigid->setCcdMotionThreshold(s(0.5 * b->shape->bounding_radius_m));
@@ -376,26 +386,7 @@ std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
     const double r = bodies_.at(id)->shape->bounding_radius_m;
     const Eigen::Vector2d room =
         (0.5 * w.size_xy_m - Eigen::Vector2d::Constant(0.6 * r)).cwiseMax(0.0);
-    // Best of 16 random spots: the one overlapping the objects already down the least
-    // (footprints as circles), so the box empties into a spread, not a tower.
-    Eigen::Vector2d xy = w.center_xy_m;
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 16; ++k) {
-      const double ux = uniform01(rng), uy = uniform01(rng);
-      const Eigen::Vector2d c(w.center_xy_m.x() + (2 * ux - 1) * room.x(),
-                              w.center_xy_m.y() + (2 * uy - 1) * room.y());
-      double overlap = 0.0;
-      for (int other : ids) {
-        const Body& b = *bodies_.at(other);
-        const btVector3 o = b.rigid->getWorldTransform().getOrigin();
-        const double d = (c - Eigen::Vector2d(o.x(), o.y())).norm();
-        overlap += std::max(0.0, 0.6 * (r + b.shape->bounding_radius_m) - d);
-      }
-      if (overlap < best) {
-        best = overlap;
-        xy = c;
-      }
-    }
+    const Eigen::Vector2d xy = least_crowded_spot(id, room, ids, rng);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = q.normalized().toRotationMatrix();
     T.translation() =
@@ -406,45 +397,111 @@ std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
   }
   settle(config_.settle_max_s);
   remove_fence();
-  settle(2.0);
-  // What rolled out of the workspace once the fence went is put back nearer the
-  // centre, as the experimenter would (the paper empties the box into the workspace).
+  settle(config_.settle_max_s);
+  // What rolled out of the workspace once the fence went is put back in it, as the
+  // experimenter would (the paper empties the box into the workspace).
   for (int round = 0; round < 3; ++round) {
     bool moved = false;
     for (int id : ids) {
       const Body& b = *bodies_.at(id);
       const btVector3 o = b.rigid->getWorldTransform().getOrigin();
       if (w.contains(Eigen::Vector2d(o.x(), o.y()), -0.01)) continue;
-      const double ux = uniform01(rng), uy = uniform01(rng), yaw = 2 * M_PI * uniform01(rng);
-      const Eigen::Vector3d to(
-          w.center_xy_m.x() + (ux - 0.5) * 0.5 * w.size_xy_m.x(),
-          w.center_xy_m.y() + (uy - 0.5) * 0.5 * w.size_xy_m.y(),
-          config_.table_top_z_m + config_.drop_height_m + b.shape->bounding_radius_m);
-      perturb_object(id, to - Eigen::Vector3d(o.x(), o.y(), o.z()),
+      // Set down as it lay (or fell off the table), turned about the vertical, where
+      // the others leave most room and on whatever is under it there: released into
+      // another body it is thrown out of it and sets the pile going again.
+      std::vector<int> others;
+      for (int other : ids)
+        if (other != id) others.push_back(other);
+      const Eigen::Vector2d room =
+          (0.5 * w.size_xy_m - Eigen::Vector2d::Constant(0.6 * b.shape->bounding_radius_m))
+              .cwiseMax(0.0);
+      const Eigen::Vector2d xy = least_crowded_spot(id, room, others, rng);
+      const double yaw = 2 * M_PI * uniform01(rng);
+      double floor_z_m = config_.table_top_z_m;
+      for (int other : others) {
+        const Body& ob = *bodies_.at(other);
+        const btVector3 c = ob.rigid->getWorldTransform().getOrigin();
+        if ((xy - Eigen::Vector2d(c.x(), c.y())).norm() <
+            b.shape->bounding_radius_m + ob.shape->bounding_radius_m)
+          floor_z_m = std::max(floor_z_m, world_z_range_m(ob).y());
+      }
+      const double dz_m = floor_z_m + 0.002 - world_z_range_m(b).x();
+      perturb_object(id, Eigen::Vector3d(xy.x() - o.x(), xy.y() - o.y(), dz_m),
                      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
       moved = true;
     }
     if (!moved) break;
-    settle(2.0);
+    settle(config_.settle_max_s);
   }
   return ids;
+}
+
+Eigen::Vector2d BulletWorld::world_z_range_m(const Body& b) const {
+  // Child by child: the compound's own box is of its local bounds turned, and a
+  // tilted ring's reaches centimetres past the ring.
+  const btCompoundShape& compound = *b.shape->compound;
+  const btTransform& T = b.rigid->getWorldTransform();
+  double lo_z = std::numeric_limits<double>::infinity(), hi_z = -lo_z;
+  for (int i = 0; i < compound.getNumChildShapes(); ++i) {
+    btVector3 lo, hi;
+    compound.getChildShape(i)->getAabb(T * compound.getChildTransform(i), lo, hi);
+    lo_z = std::min(lo_z, static_cast<double>(lo.z()));
+    hi_z = std::max(hi_z, static_cast<double>(hi.z()));
+  }
+  return {lo_z, hi_z};
+}
+
+Eigen::Vector2d BulletWorld::least_crowded_spot(int id, const Eigen::Vector2d& half_range_m,
+                                                const std::vector<int>& others,
+                                                std::mt19937_64& rng) const {
+  // Best of 16 random spots around the workspace centre: the one where the footprints
+  // (circles) overlap those of `others` the least, so a box empties into a spread, not
+  // a tower.
+  const Workspace& w = config_.workspace;
+  const double r = bodies_.at(id)->shape->bounding_radius_m;
+  Eigen::Vector2d best_xy = w.center_xy_m;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 16; ++k) {
+    const double ux = uniform01(rng), uy = uniform01(rng);
+    const Eigen::Vector2d c(w.center_xy_m.x() + (2 * ux - 1) * half_range_m.x(),
+                            w.center_xy_m.y() + (2 * uy - 1) * half_range_m.y());
+    double overlap = 0.0;
+    for (int other : others) {
+      const Body& b = *bodies_.at(other);
+      const btVector3 o = b.rigid->getWorldTransform().getOrigin();
+      const double d = (c - Eigen::Vector2d(o.x(), o.y())).norm();
+      overlap += std::max(0.0, 0.6 * (r + b.shape->bounding_radius_m) - d);
+    }
+    if (overlap < best) {
+      best = overlap;
+      best_xy = c;
+    }
+  }
+  return best_xy;
 }
 
 bool BulletWorld::at_rest() const {
   for (const auto& [id, b] : bodies_) {
     const btRigidBody& rb = *b->rigid;
     if (rb.getActivationState() == ISLAND_SLEEPING) continue;
-    if (rb.getLinearVelocity().length() > 0.005f || rb.getAngularVelocity().length() > 0.05f)
+    if (rb.getLinearVelocity().length() > s(kRestLinear_mps) ||
+        rb.getAngularVelocity().length() > s(kRestAngular_radps))
       return false;
   }
   return true;
 }
 
 bool BulletWorld::settle(double max_s) {
+  // At rest for rest_hold_s on end, not at one instant: a body tipping off a balance
+  // starts below the thresholds and only then speeds up.
   const int max_steps = static_cast<int>(std::ceil(max_s / config_.step_s));
+  const int hold_steps =
+      std::max(1, static_cast<int>(std::ceil(config_.rest_hold_s / config_.step_s)));
+  int still = 0;
   for (int i = 0; i < max_steps; ++i) {
     step();
-    if (i % 8 == 7 && at_rest()) return true;
+    still = at_rest() ? still + 1 : 0;
+    if (still >= hold_steps) return true;
   }
   return at_rest();
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,8 @@ struct BulletWorldConfig {
   Workspace workspace;
   double drop_height_m = 0.03;   // release height of a dropped object's lowest point
   double drop_interval_s = 0.2;  // simulated time between two releases
-  double settle_max_s = 4.0;
+  double settle_max_s = 4.0;     // longest wait for a drop to come to rest, per stage
+  double rest_hold_s = 0.5;      // at rest this long on end counts as settled
   double fence_height_m = 0.20;
 };
 
@@ -98,6 +100,13 @@ class BulletWorld : public PhysicsWorld {
   struct Bullet;  // the Bullet machinery, torn down in reverse order
   [[nodiscard]] const Body& body(int id) const;
   [[nodiscard]] bool at_rest() const;
+  // Lowest and highest z of the body's collision shapes (m, with their margins).
+  [[nodiscard]] Eigen::Vector2d world_z_range_m(const Body& b) const;
+  // Where on the table to put object `id` (within +-half_range_m of the workspace
+  // centre) so that it overlaps `others` the least.
+  [[nodiscard]] Eigen::Vector2d least_crowded_spot(int id, const Eigen::Vector2d& half_range_m,
+                                                   const std::vector<int>& others,
+                                                   std::mt19937_64& rng) const;
   void add_fence();
   void remove_fence();
 
