@@ -384,9 +384,7 @@ std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
         std::sqrt(1 - u1) * std::cos(2 * M_PI * u2), std::sqrt(u1) * std::sin(2 * M_PI * u3));
     const int id = add_object(spec, Eigen::Isometry3d::Identity());
     const double r = bodies_.at(id)->shape->bounding_radius_m;
-    const Eigen::Vector2d room =
-        (0.5 * w.size_xy_m - Eigen::Vector2d::Constant(0.6 * r)).cwiseMax(0.0);
-    const Eigen::Vector2d xy = least_crowded_spot(id, room, ids, rng);
+    const Eigen::Vector2d xy = least_crowded_spot(id, ids, rng);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = q.normalized().toRotationMatrix();
     T.translation() =
@@ -412,10 +410,7 @@ std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
       std::vector<int> others;
       for (int other : ids)
         if (other != id) others.push_back(other);
-      const Eigen::Vector2d room =
-          (0.5 * w.size_xy_m - Eigen::Vector2d::Constant(0.6 * b.shape->bounding_radius_m))
-              .cwiseMax(0.0);
-      const Eigen::Vector2d xy = least_crowded_spot(id, room, others, rng);
+      const Eigen::Vector2d xy = least_crowded_spot(id, others, rng);
       const double yaw = 2 * M_PI * uniform01(rng);
       double floor_z_m = config_.table_top_z_m;
       for (int other : others) {
@@ -451,14 +446,14 @@ Eigen::Vector2d BulletWorld::world_z_range_m(const Body& b) const {
   return {lo_z, hi_z};
 }
 
-Eigen::Vector2d BulletWorld::least_crowded_spot(int id, const Eigen::Vector2d& half_range_m,
-                                                const std::vector<int>& others,
+Eigen::Vector2d BulletWorld::least_crowded_spot(int id, const std::vector<int>& others,
                                                 std::mt19937_64& rng) const {
-  // Best of 16 random spots around the workspace centre: the one where the footprints
-  // (circles) overlap those of `others` the least, so a box empties into a spread, not
-  // a tower.
+  // Best of 16 random spots in the workspace: the one where the footprints (circles)
+  // overlap those of `others` the least, so a box empties into a spread, not a tower.
   const Workspace& w = config_.workspace;
   const double r = bodies_.at(id)->shape->bounding_radius_m;
+  const Eigen::Vector2d half_range_m =
+      (0.5 * w.size_xy_m - Eigen::Vector2d::Constant(0.6 * r)).cwiseMax(0.0);
   Eigen::Vector2d best_xy = w.center_xy_m;
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 16; ++k) {

@@ -102,10 +102,8 @@ class BulletWorld : public PhysicsWorld {
   [[nodiscard]] bool at_rest() const;
   // Lowest and highest z of the body's collision shapes (m, with their margins).
   [[nodiscard]] Eigen::Vector2d world_z_range_m(const Body& b) const;
-  // Where on the table to put object `id` (within +-half_range_m of the workspace
-  // centre) so that it overlaps `others` the least.
-  [[nodiscard]] Eigen::Vector2d least_crowded_spot(int id, const Eigen::Vector2d& half_range_m,
-                                                   const std::vector<int>& others,
+  // Where in the workspace to put object `id` so that it overlaps `others` the least.
+  [[nodiscard]] Eigen::Vector2d least_crowded_spot(int id, const std::vector<int>& others,
                                                    std::mt19937_64& rng) const;
   void add_fence();
   void remove_fence();
