@@ -51,8 +51,8 @@ FingerClearance finger_clearance(const ImageGrasp& image, const WorldGrasp& worl
   }
   // Fingers stopped on something still close on the object where enough of it stands
   // between the pads above their tips.
-  const double grip_m = c.z() - (tip_z + std::max(0.0, out.excess_m));
-  out.collides = out.excess_m > o.slack_m && !(grip_m >= o.min_grip_m);
+  out.grip_m = c.z() - (tip_z + std::max(0.0, out.excess_m));
+  out.collides = out.excess_m > o.slack_m && !(out.grip_m >= o.min_grip_m);
   return out;
 }
 

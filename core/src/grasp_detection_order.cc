@@ -10,7 +10,8 @@ namespace ggtwin {
 
 void order_grasps_by_rank(Detection& d, const std::vector<int>& rank) {
   const std::size_t n = d.image_grasps.size();
-  if (d.world_grasps.size() != n || d.depth_m.size() != n || rank.size() != n)
+  if (d.world_grasps.size() != n || d.depth_m.size() != n || rank.size() != n ||
+      !(d.checks.empty() || d.checks.size() == n))
     throw InputError("order_grasps_by_rank: grasp lists of different lengths");
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -23,6 +24,7 @@ void order_grasps_by_rank(Detection& d, const std::vector<int>& rank) {
   permute(d.image_grasps);
   permute(d.world_grasps);
   permute(d.depth_m);
+  if (!d.checks.empty()) permute(d.checks);
 }
 
 }  // namespace ggtwin

@@ -24,6 +24,22 @@ Gripper::~Gripper() = default;
 GraspDetector::~GraspDetector() = default;
 Controller::~Controller() = default;
 void Controller::begin_attempt(std::uint64_t /*seed*/) {}
+const char* to_string(GraspVerdict verdict) {
+  switch (verdict) {
+    case GraspVerdict::unchecked:
+      return "unchecked";
+    case GraspVerdict::fits:
+      return "fits";
+    case GraspVerdict::too_wide:
+      return "too_wide";
+    case GraspVerdict::finger_blocked:
+      return "finger_blocked";
+    case GraspVerdict::on_table:
+      return "on_table";
+  }
+  return "?";
+}
+
 const char* to_string(AttemptStage stage) {
   switch (stage) {
     case AttemptStage::approach:

@@ -31,9 +31,21 @@ TEST(GraspOrder, PutsLowerRanksFirstKeepingEachRanksOrder) {
   }
 }
 
+TEST(GraspOrder, MovesTheChecksWithTheirGrasps) {
+  Detection d = numbered(3);
+  d.checks = {{GraspVerdict::too_wide}, {GraspVerdict::fits}, {GraspVerdict::on_table}};
+  order_grasps_by_rank(d, {1, 0, 2});
+  EXPECT_EQ(d.image_grasps[0].u_px, 1);
+  EXPECT_EQ(d.checks[0].verdict, GraspVerdict::fits);
+  EXPECT_EQ(d.checks[1].verdict, GraspVerdict::too_wide);
+  EXPECT_STREQ(to_string(d.checks[2].verdict), "on_table");
+}
+
 TEST(GraspOrder, RefusesRanksOfAnotherLength) {
   Detection d = numbered(3);
   EXPECT_THROW(order_grasps_by_rank(d, {1}), InputError);
+  d.checks = {{GraspVerdict::fits}};
+  EXPECT_THROW(order_grasps_by_rank(d, {0, 0, 0}), InputError);
 }
 
 }  // namespace

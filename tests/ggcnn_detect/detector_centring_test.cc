@@ -120,6 +120,9 @@ void expect_centring_leaves_alone(const DepthFrame& frame) {
     EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);
     EXPECT_EQ(on.image_grasps[i].v_px, off.image_grasps[i].v_px);
     EXPECT_EQ(on.world_grasps[i].position_m, off.world_grasps[i].position_m);
+    ASSERT_EQ(on.checks.size(), on.image_grasps.size());
+    EXPECT_EQ(on.checks[i].verdict, GraspVerdict::unchecked)
+        << "a grasp checked on a frame it cannot judge";
   }
 }
 
@@ -175,6 +178,14 @@ TEST(DetectorCentring, PutsGraspsTooWideForTheFingersLast) {
   for (const WorldGrasp& g : on.world_grasps) {
     if (on_slab(g)) seen_slab = true;
     EXPECT_FALSE(seen_slab && !on_slab(g)) << "a grasp that fits comes after one on the slab";
+  }
+  // Each grasp says why it went where it did.
+  ASSERT_EQ(on.checks.size(), on.world_grasps.size());
+  for (std::size_t i = 0; i < on.world_grasps.size(); ++i) {
+    if (on_slab(on.world_grasps[i]))
+      EXPECT_EQ(on.checks[i].verdict, GraspVerdict::too_wide) << "grasp " << i;
+    else
+      EXPECT_NE(on.checks[i].verdict, GraspVerdict::too_wide) << "grasp " << i;
   }
 }
 

@@ -175,6 +175,44 @@ TEST(GraspRuns, TheOpenLoopLooksFromItsViewHeight) {
   EXPECT_NE(b.output.find("view_tool_z_m"), std::string::npos) << b.output;
 }
 
+// With the GG-CNN detector (the shipped model), each trial says what the detector's
+// geometric checks found of the grasp it went for, and of its frame's other candidates.
+TEST(GraspRuns, TheTrialSaysWhatTheDetectorFoundOfTheChosenGrasp) {
+  std::string text = blocks_scenario("static", "[open_loop]", 1);
+  const std::string plain = "detector: nearest_surface_detector\n";
+  text.replace(text.find(plain), plain.size(), "detector: {plugin: ggcnn, threads: 1, top_k: 8}\n");
+  const auto scenario = write_scenario("detector_check", text);
+  const auto out = scenario.parent_path() / "out";
+  const auto r = run_ggtwin(run_args(scenario, out, 1) + " --objects block");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto trials = read_trials(out);
+  ASSERT_EQ(trials.size(), 1u);
+  const Json& c = trials[0]["grasp"]["detector_check"];
+  ASSERT_TRUE(c.is_object()) << trials[0]["grasp"];
+  const std::string check = c["check"].get<std::string>();
+  EXPECT_TRUE(check == "fits" || check == "too_wide" || check == "finger_blocked" ||
+              check == "on_table")
+      << check;
+  // The open loop goes for the first candidate of its one frame.
+  EXPECT_EQ(c["candidate"], 0);
+  EXPECT_EQ(c["distance_px"], 0.0);
+  EXPECT_GE(c["candidates"].get<int>(), 1);
+  EXPECT_LE(c["candidates_fit"].get<int>(), c["candidates"].get<int>());
+  // A lone 40 x 50 mm block the fingers open around: the first candidate fits, across
+  // at most the block's diagonal, and nothing stands under a finger.
+  EXPECT_EQ(check, "fits") << trials[0]["grasp"];
+  ASSERT_TRUE(c["object_extent_m"].is_number()) << c;
+  EXPECT_LT(c["object_extent_m"].get<double>(), 0.065) << c;
+  EXPECT_GT(c["object_extent_m"].get<double>(), 0.035) << c;
+  EXPECT_TRUE(c["finger_excess_m"].is_null() || c["finger_excess_m"].get<double>() < 0.003) << c;
+  // The model-free detector checks nothing and says nothing.
+  const auto plain_scenario =
+      write_scenario("detector_check_plain", blocks_scenario("static", "[open_loop]", 1));
+  const auto plain_out = plain_scenario.parent_path() / "out";
+  ASSERT_EQ(run_ggtwin(run_args(plain_scenario, plain_out, 1) + " --objects block").exit_code, 0);
+  EXPECT_FALSE(read_trials(plain_out)[0]["grasp"].contains("detector_check"));
+}
+
 TEST(GraspRuns, ReportWritesAPageWithTableAndPlot) {
   const auto scenario = write_scenario(
       "report", blocks_scenario("kinematic_error", "[open_loop]", 1, "  sigmas: [0, 0.15]\n"));

@@ -40,6 +40,8 @@ struct FingerClearance {
   // Height of the highest surface above floor_z_m under either finger over the
   // fingertips (m): it collides above slack_m; -inf where nothing stands there.
   double excess_m = -std::numeric_limits<double>::infinity();
+  // How far the grasp point stands above where the tips stop (NaN: not measured).
+  double grip_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Scans both fingers' footprints on the grid around the grasp pixel (the lookup's

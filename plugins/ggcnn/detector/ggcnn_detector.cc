@@ -34,6 +34,22 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The order the grasps go in: those that fit (or were not checked), then those that
+// land a finger on the object, then those on the bare table.
+int verdict_rank(ggtwin::GraspVerdict v) {
+  switch (v) {
+    case ggtwin::GraspVerdict::too_wide:
+    case ggtwin::GraspVerdict::finger_blocked:
+      return 1;
+    case ggtwin::GraspVerdict::on_table:
+      return 2;
+    case ggtwin::GraspVerdict::unchecked:
+    case ggtwin::GraspVerdict::fits:
+      break;
+  }
+  return 0;
+}
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -166,7 +182,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     // Centring needs to know which way is up: a frame without a pose (the identity, as
     // from `ggtwin detect`) or one not looking down at a table keeps the paper's grasps.
     const bool looks_down = frame.T_base_camera.linear().col(2).z() < -0.5;
-    std::vector<int> rank;  // 0: fits; 1: too wide or a finger lands on something; 2: table
+    std::vector<int> rank;
     const bool geometry = looks_down && (centre_on_depth_ || align_to_narrowest_ ||
                                          shift_off_tips_ || check_clearance_);
     // Surface this little above the table is not object: the walks over an object lower
@@ -190,8 +206,9 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
       ggtwin::WorldGrasp w =
           ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera);
       double used_depth_m = depth_m;
-      int r = 0;
+      ggtwin::GraspCheck check;
       if (geometry) {
+        check.verdict = ggtwin::GraspVerdict::fits;
         const double px_per_m = frame.intrinsics.fx / window.scale() / depth_m;
         ggtwin::ImageGrasp grid = g;  // network pixels
         if (align_to_narrowest_) {
@@ -225,16 +242,23 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
           if (centre_above_table_) co.min_floor_z_m = floor_z_m;
           const ggtwin::CentredGrasp c =
               ggtwin::centre_grasp_on_depth(grid, w, surface, px_per_m, co);
-          if (demote_too_wide_ && c.extent_m > centring_.max_extent_m) r = 1;
+          check.object_extent_m = c.extent_m;
+          if (demote_too_wide_ && c.extent_m > centring_.max_extent_m)
+            check.verdict = ggtwin::GraspVerdict::too_wide;
           grid = c.image;
           w = c.world;
         }
-        if (check_clearance_ && r == 0 &&
-            ggtwin::finger_clearance(grid, w, surface, px_per_m, floor_z_m, clearance_).collides)
-          r = 1;
+        if (check_clearance_) {
+          const ggtwin::FingerClearance f =
+              ggtwin::finger_clearance(grid, w, surface, px_per_m, floor_z_m, clearance_);
+          check.finger_excess_m = f.excess_m;
+          check.finger_grip_m = f.grip_m;
+          if (f.collides && check.verdict == ggtwin::GraspVerdict::fits)
+            check.verdict = ggtwin::GraspVerdict::finger_blocked;
+        }
         // Where every grasp on the object is flagged, a low-quality peak on the bare table
         // would otherwise go first.
-        if (!(w.position_m.z() > floor_z_m)) r = 2;
+        if (!(w.position_m.z() > floor_z_m)) check.verdict = ggtwin::GraspVerdict::on_table;
         gi = in_frame(grid);
         used_depth_m =
             in.depth_m[det.map.index(static_cast<int>(grid.v_px), static_cast<int>(grid.u_px))];
@@ -242,7 +266,8 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
       det.image_grasps.push_back(gi);
       det.world_grasps.push_back(w);
       det.depth_m.push_back(used_depth_m);
-      rank.push_back(r);
+      det.checks.push_back(check);
+      rank.push_back(verdict_rank(check.verdict));
     }
     // A grasp across more object than the fingers open to, or with something under a
     // finger's footprint higher than its tip, lands a finger on the object: the others go

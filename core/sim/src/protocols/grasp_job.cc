@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "ggtwin/control_loop.h"
@@ -56,6 +57,36 @@ bool projects_into(const DepthFrame& frame, const Eigen::Vector3d& p_base) {
   const Eigen::Vector2d uv = frame.intrinsics.project(p);
   return uv.x() >= 0 && uv.y() >= 0 && uv.x() < frame.intrinsics.width &&
          uv.y() < frame.intrinsics.height;
+}
+
+// What the detector's checks said of the candidate the controller's target is nearest
+// to in the frame it decided on (a closed loop's target is a moving average of them),
+// and how many of that frame's candidates fit. Null where the detector checks nothing.
+Json detector_check_json(const Detection& d, const ImageGrasp& target_px) {
+  if (d.checks.size() != d.image_grasps.size() || d.checks.empty()) return nullptr;
+  std::size_t best = 0;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  int fitting = 0;
+  for (std::size_t i = 0; i < d.image_grasps.size(); ++i) {
+    const double du = d.image_grasps[i].u_px - target_px.u_px;
+    const double dv = d.image_grasps[i].v_px - target_px.v_px;
+    if (du * du + dv * dv < best_d2) {
+      best_d2 = du * du + dv * dv;
+      best = i;
+    }
+    fitting += d.checks[i].verdict == GraspVerdict::fits;
+  }
+  const GraspCheck& c = d.checks[best];
+  // JSON has no NaN or infinity: null for not measured, for nothing under a finger.
+  const auto finite = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  return {{"check", to_string(c.verdict)},
+          {"object_extent_m", finite(c.object_extent_m)},
+          {"finger_excess_m", finite(c.finger_excess_m)},
+          {"finger_grip_m", finite(c.finger_grip_m)},
+          {"candidate", best},
+          {"distance_px", std::sqrt(best_d2)},
+          {"candidates", d.image_grasps.size()},
+          {"candidates_fit", fitting}};
 }
 
 int nearest_object(const PhysicsWorld& world, const Eigen::Vector3d& p) {
@@ -156,6 +187,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   std::string gave_up;
   std::optional<DepthFrame> decision_frame;
   std::optional<ImageGrasp> decision_px;
+  Json decision_check;
   std::optional<WorldGrasp> target;
   Json hints = Json::array();
   double min_tool_z = rig.arm().T_base_tool().translation().z();
@@ -203,6 +235,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
       if (r.command.target_px) {
         decision_frame = r.frame;
         decision_px = r.command.target_px;
+        decision_check = detector_check_json(*r.detection, *r.command.target_px);
       }
     }
     if (r.command.target) target = r.command.target;
@@ -322,6 +355,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     }
     const int nearest = nearest_object(world, target->position_m);
     g["nearest_object"] = object_name(world, nearest);
+    if (!decision_check.is_null()) g["detector_check"] = decision_check;
     rec["grasp"] = g;
   } else {
     rec["grasp"] = nullptr;
