@@ -21,9 +21,20 @@ std::optional<TrackedGrasp> TargetTracker::update(const ggtwin::Detection& detec
     return u >= 0 && v >= 0 && u < img.width && v < img.height &&
            ggtwin::DepthImage::valid(img.at(v, u));
   };
-  auto good = [&](int i) {
+  // A candidate the detector flagged (too wide, a finger landing on something, the bare
+  // table) is followed only while none of the others fits: the nearest-to-last rule
+  // would otherwise hop from a grasp that fits to a flagged neighbour.
+  auto flagged = [&](int i) {
+    if (detection.checks.size() != detection.world_grasps.size()) return false;
+    const ggtwin::GraspVerdict v = detection.checks[static_cast<std::size_t>(i)].verdict;
+    return v != ggtwin::GraspVerdict::fits && v != ggtwin::GraspVerdict::unchecked;
+  };
+  auto usable = [&](int i) {
     return detection.world_grasps[static_cast<std::size_t>(i)].quality >= min_quality_ && seen(i);
   };
+  bool any_fits = false;
+  for (int i = 0; i < n; ++i) any_fits = any_fits || (usable(i) && !flagged(i));
+  auto good = [&](int i) { return usable(i) && !(any_fits && flagged(i)); };
   int best = -1;  // the best-ranked good grasp: the global maximum on the first frame
   for (int i = 0; i < n && best < 0; ++i)
     if (good(i)) best = i;

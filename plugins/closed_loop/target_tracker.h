@@ -1,7 +1,8 @@
 // The closed loop's choice of grasp on each frame (paper Sec. V-E2): among the
 // detector's highest local maxima keep the one nearest, in image coordinates, to the
 // previous choice (the global maximum on the first frame), so that similar grasps do
-// not make the target jump; then a moving average of the last few choices.
+// not make the target jump; then a moving average of the last few choices. Grasps the
+// detector flagged (GraspCheck) are left out while any of the maxima fits.
 #pragma once
 
 #include <Eigen/Core>

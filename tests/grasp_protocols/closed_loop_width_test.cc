@@ -4,25 +4,11 @@
 // (measured in the twin: a 66 mm ball predicted 65-78 mm at 370 mm, 45-51 mm at 190 mm).
 #include <gtest/gtest.h>
 
-#include <memory>
-
-#include "ggtwin/controller.h"
-#include "ggtwin/plugin_registry.h"
+#include "closed_loop_test_support.h"
 
 namespace {
 
-std::shared_ptr<ggtwin::Controller> closed_loop(const std::string& yaml = "{}") {
-  static const ggtwin::PluginRegistry registry = ggtwin::PluginRegistry::discover();
-  const auto* p = registry.find("closed_loop");
-  if (p == nullptr) throw std::runtime_error("closed_loop plugin not found");
-  auto c = std::dynamic_pointer_cast<ggtwin::Controller>(p->create());
-  ggtwin::PluginContext ctx;
-  ctx.role = "controller";
-  ctx.params = ggtwin::Params::from_yaml(yaml, "closed_loop_width_test.yaml");
-  c->configure(ctx);
-  c->begin_attempt(1);
-  return c;
-}
+using ggtwin::test::closed_loop;
 
 // One detection: a grasp 0.1 m below the tool with `width_m`, seen from `depth_m`.
 ggtwin::Detection detection(double width_m, double depth_m) {
@@ -45,14 +31,7 @@ ggtwin::Detection detection(double width_m, double depth_m) {
 // The finger rate commanded with the fingers open `open_m`: zero when the target
 // opening (width + 20 mm margin) equals it.
 double finger_rate(ggtwin::Controller& c, const ggtwin::Detection& d, double t_s) {
-  ggtwin::Observation obs;
-  obs.time_s = t_s;
-  obs.T_base_tool.translation() = Eigen::Vector3d(0.45, 0.0, 0.3);
-  obs.T_base_tool.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  obs.gripper.width_m = 0.07;
-  obs.gripper.max_width_m = 0.2;
-  obs.detection = &d;
-  const auto cmd = c.update(obs);
+  const auto cmd = ggtwin::test::see(c, d, t_s);
   EXPECT_EQ(cmd.gripper, ggtwin::GripperCommandKind::velocity);
   return cmd.gripper_value;
 }
