@@ -54,8 +54,12 @@ TEST(PluginLoader, RefusesLibraryWithoutEntryPoint) {
 
 TEST(PluginLoader, RefusesOtherAbiVersionNamingBothVersions) {
   const std::string e = load_error(test::test_plugin("abi_mismatch"));
-  EXPECT_NE(e.find("plugin ABI version 999"), std::string::npos) << e;
-  EXPECT_NE(e.find("speaks 1"), std::string::npos) << e;
+  // The test plugin declares this ggtwin's version + 998.
+  EXPECT_NE(e.find("plugin ABI version " + std::to_string(GGTWIN_PLUGIN_ABI_VERSION + 998u)),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("speaks " + std::to_string(GGTWIN_PLUGIN_ABI_VERSION) + " "), std::string::npos)
+      << e;
 }
 
 TEST(PluginLoader, RefusesInfoStructOfAnotherSize) {
