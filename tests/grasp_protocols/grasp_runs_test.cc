@@ -180,6 +180,7 @@ TEST(GraspRuns, TheOpenLoopLooksFromItsViewHeight) {
 TEST(GraspRuns, TheTrialSaysWhatTheDetectorFoundOfTheChosenGrasp) {
   std::string text = blocks_scenario("static", "[open_loop]", 1);
   const std::string plain = "detector: nearest_surface_detector\n";
+  ASSERT_NE(text.find(plain), std::string::npos) << text;
   text.replace(text.find(plain), plain.size(), "detector: {plugin: ggcnn, threads: 1, top_k: 8}\n");
   const auto scenario = write_scenario("detector_check", text);
   const auto out = scenario.parent_path() / "out";

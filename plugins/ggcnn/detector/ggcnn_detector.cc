@@ -50,6 +50,7 @@ int verdict_rank(ggtwin::GraspVerdict v) {
   }
   return 0;
 }
+
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
