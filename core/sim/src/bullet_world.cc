@@ -432,16 +432,28 @@ std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
 }
 
 Eigen::Vector2d BulletWorld::world_z_range_m(const Body& b) const {
-  // Child by child: the compound's own box is of its local bounds turned, and a
-  // tilted ring's reaches centimetres past the ring.
+  // Child by child, from each convex part's support points: the compound's own box is
+  // of its local bounds turned, and so is each hull's. Of a mug lying on its handle and
+  // lifted 9.5 cm, the first read 1 cm, the second 3 cm.
   const btCompoundShape& compound = *b.shape->compound;
   const btTransform& T = b.rigid->getWorldTransform();
   double lo_z = std::numeric_limits<double>::infinity(), hi_z = -lo_z;
   for (int i = 0; i < compound.getNumChildShapes(); ++i) {
-    btVector3 lo, hi;
-    compound.getChildShape(i)->getAabb(T * compound.getChildTransform(i), lo, hi);
-    lo_z = std::min(lo_z, static_cast<double>(lo.z()));
-    hi_z = std::max(hi_z, static_cast<double>(hi.z()));
+    const btTransform T_child = T * compound.getChildTransform(i);
+    const btCollisionShape* shape = compound.getChildShape(i);
+    if (shape->isConvex()) {
+      const auto* convex = static_cast<const btConvexShape*>(shape);
+      const btVector3 down_local = T_child.getBasis().transpose() * btVector3(0, 0, -1);
+      lo_z = std::min(
+          lo_z, static_cast<double>((T_child * convex->localGetSupportingVertex(down_local)).z()));
+      hi_z = std::max(
+          hi_z, static_cast<double>((T_child * convex->localGetSupportingVertex(-down_local)).z()));
+    } else {
+      btVector3 lo, hi;
+      shape->getAabb(T_child, lo, hi);
+      lo_z = std::min(lo_z, static_cast<double>(lo.z()));
+      hi_z = std::max(hi_z, static_cast<double>(hi.z()));
+    }
   }
   return {lo_z, hi_z};
 }
@@ -570,9 +582,7 @@ LiftOutcome BulletWorld::end_lift_test(const FingerBodies& fingers,
   out.touches_table = t.table;
   out.force_left_n = t.force_left;
   out.force_right_n = t.force_right;
-  btVector3 lo, hi;
-  b.rigid->getAabb(lo, hi);
-  out.height_m = static_cast<double>(lo.z()) - config_.table_top_z_m;
+  out.height_m = world_z_range_m(b).x() - config_.table_top_z_m;
   const btTransform& T_now = b.rigid->getWorldTransform();
   if (const auto it = lift_start_.find(chosen); it != lift_start_.end()) {
     const btTransform T_fo = fingers.left.front()->getWorldTransform().inverse() * T_now;
