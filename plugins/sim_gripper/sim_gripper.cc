@@ -3,7 +3,8 @@
 // prismatic joint driven by a velocity motor whose impulse per step is force_limit * dt,
 // so a closing finger stalls on an object at the force limit and keeps squeezing at it
 // (the paper's fingers are compliant); width = q1 + q2. The pads carry torsional
-// friction (`finger_spinning_friction_m`). `non_backdrivable: true` adds a ratchet: while
+// friction (`finger_spinning_friction_m`); a finger touching an object may follow it in at
+// `press_rate_mps`, faster than it closes freely. `non_backdrivable: true` adds a ratchet: while
 // closing, neither finger gives back opening it has made. It was the cure for grips the
 // world's solver did not converge at 50 iterations; at 200 the force-limited squeeze
 // alone held more (static household 87 + 81 of 240 against 82 + 69 with the ratchet).
@@ -81,6 +82,9 @@ class SimGripper final : public ggtwin::Gripper {
     max_rate_mps_ =
         p.get_double("max_rate_mps", std::min(0.1, jl.velocity_limit + jr.velocity_limit));
     if (!(max_rate_mps_ > 0.0)) p.fail("max_rate_mps", "must be positive");
+    press_rate_mps_ = p.get_double("press_rate_mps", 0.4);
+    if (!(press_rate_mps_ >= max_rate_mps_))
+      p.fail("press_rate_mps", "must be at least max_rate_mps");
     max_force_n_ = std::min(jl.effort_limit, jr.effort_limit);
     force_n_ = p.get_double("force_limit_n", std::min(20.0, max_force_n_));
     if (!(force_n_ > 0.0 && force_n_ <= max_force_n_))
@@ -163,7 +167,12 @@ class SimGripper final : public ggtwin::Gripper {
       hold_m_[k] = ratchet ? std::min(hold_m_[k], qk) : half_max_mech_m_;
       robot_->set_upper_limit(dof_[k], hold_m_[k]);
       double v = velocity_mode_ ? 0.5 * rate_mps_ : gain_per_s_ * (0.5 * target_m_ - qk);
-      v = std::clamp(v, -half_rate, half_rate);
+      // A finger pressing on an object keeps its force while it follows the object in:
+      // a current-limited motor at stall pushes at its limit, where a velocity cap would
+      // let go once the solver leaves the pad a fraction of a millimetre behind, as on a
+      // lift that squeezes it out of a shoulder pinch.
+      const double half_in = contact_[k] ? 0.5 * press_rate_mps_ : half_rate;
+      v = std::clamp(v, -half_in, half_rate);
       if (qk >= half_max && v > 0.0) v = std::min(v, (half_max - qk) / dt_s);  // soft max opening
       if (qk <= 0.0 && v < 0.0) v = 0.0;
       robot_->set_motor(dof_[k], v, force_n_, dt_s);
@@ -209,7 +218,8 @@ class SimGripper final : public ggtwin::Gripper {
   PhysicsWorld* world_ = nullptr;
   std::shared_ptr<ggtwin::sim::RobotMultiBody> robot_;
   int dof_[2] = {0, 0}, link_[2] = {0, 0};
-  double max_width_m_ = 0.07, max_rate_mps_ = 0.1, max_force_n_ = 40.0, force_n_ = 20.0;
+  double max_width_m_ = 0.07, max_rate_mps_ = 0.1, press_rate_mps_ = 0.4, max_force_n_ = 40.0,
+         force_n_ = 20.0;
   double gain_per_s_ = 20.0, contact_distance_m_ = 0.002, pad_contact_breaking_m_ = 0.004;
   double target_m_ = 0.07, rate_mps_ = 0.0;
   bool velocity_mode_ = false;

@@ -1,7 +1,7 @@
 // The arm's KG-2 fingers hold household items in good top-down grasps through a 10 cm
 // lift: the marker (a cylinder on its side) closed across it anywhere near its centre
 // of mass, the golf ball, the toothbrush, the die however it is turned. Without pad
-// torsional friction the marker drops out of about half the same grasps.
+// torsional friction the marker drops out of a third or more of the same grasps.
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -57,12 +57,13 @@ TEST(FingerHold, HoldsTheMarkerAlongMostOfItsLength) {
 }
 
 // Two point contacts: the marker swings about the closing axis on the lift and drops
-// out of about half the same grasps (5 of 9 held; 3 of 9 while Bullet still dropped the
+// out of a third to a half of the same grasps (6 of 9 held since the fingers follow an
+// object in at press_rate_mps, 5 of 9 before, 3 of 9 while Bullet still dropped the
 // pads' contacts after 0.56 mm of drift).
-TEST(FingerHoldWithoutPadModel, DropsTheMarkerInAboutHalfTheGrasps) {
+TEST(FingerHoldWithoutPadModel, DropsTheMarkerInAThirdOfTheGraspsOrMore) {
   const int held = marker_holds("{plugin: sim_gripper, finger_spinning_friction_m: 0.0}");
   std::printf("marker held in %d of 9 grasps without the pad model\n", held);
-  EXPECT_LE(held, 5);
+  EXPECT_LE(held, 6);
 }
 
 // The breaking threshold of the pads' contact manifolds after closing on the marker,

@@ -119,6 +119,25 @@ TEST(SimGripper, ClosesToACommandedWidthWithoutContact) {
   EXPECT_NEAR(g.state().width_m, 0.07, 0.002);
 }
 
+// Free of contact the fingers close at max_rate_mps (0.1 m/s of opening), not at the
+// faster rate a finger pressing on an object may follow it in (press_rate_mps).
+TEST(SimGripper, ClosesFreelyAtItsRateNotAtThePressRate) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20));
+  auto& g = s.rig().gripper();
+  g.command_width(0.0, 20.0);
+  s.run(0.2);
+  EXPECT_NEAR(g.state().width_m, 0.05, 0.004);
+}
+
+TEST(SimGripper, RefusesAPressRateBelowItsClosingRate) {
+  try {
+    SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20), "", "{plugin: sim_gripper, press_rate_mps: 0.05}");
+    FAIL() << "sim_gripper accepted press_rate_mps below max_rate_mps";
+  } catch (const ggtwin::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("press_rate_mps"), std::string::npos) << e.what();
+  }
+}
+
 // A box on the table between the open fingers; closing stalls on it.
 TEST(SimGripper, StopsOnAnObjectWithContactAndGripForce) {
   SimRig s(Eigen::Vector3d(0.45, 0.0, 0.025));
