@@ -304,57 +304,55 @@ __attribute__((target("avx2,fma"))) void FusedPhaseHeads::row_avx2(const float* 
   const __m128 bias = _mm_setr_ps(bias_[0], bias_[1], bias_[2], bias_[3]);
   const int x_begin = std::min(pad_left_, out_w_);
   const int x_end = std::max(x_begin, std::min(out_w_, t_w_ + pad_left_ - kernel_ + 1));
-  {
-    const bool rows_inside = y - pad_top_ >= 0 && y - pad_top_ + kernel_ <= t_h_;
-    int x = 0;
-    if (rows_inside) {
-      for (x = x_begin; x + 2 <= x_end; x += 2) {
-        __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;  // pixel x, heads 0..3
-        __m256 b0 = a0, b1 = a0, b2 = a0, b3 = a0;                   // pixel x + 1
-        for (int dy = 0; dy < kernel_; ++dy) {
-          const float* row = phases + row_base_[static_cast<std::size_t>(y - pad_top_ + dy)];
-          for (int dx = 0; dx < kernel_; ++dx) {
-            const std::size_t* cols = col_base_.data() + (x - pad_left_ + dx);
-            const float* p0 = row + cols[0];
-            const float* p1 = row + cols[1];
-            const float* w =
-                weights_.data() + static_cast<std::size_t>(dy * kernel_ + dx) * tap_floats;
-            for (int j = 0; j < chunks_; ++j) {
-              const std::size_t o = static_cast<std::size_t>(j) * chunk_stride_;
-              const float* wj = w + static_cast<std::size_t>(j) * 4 * Run;
+  const bool rows_inside = y - pad_top_ >= 0 && y - pad_top_ + kernel_ <= t_h_;
+  int x = 0;
+  if (rows_inside) {
+    for (x = x_begin; x + 2 <= x_end; x += 2) {
+      __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;  // pixel x, heads 0..3
+      __m256 b0 = a0, b1 = a0, b2 = a0, b3 = a0;                   // pixel x + 1
+      for (int dy = 0; dy < kernel_; ++dy) {
+        const float* row = phases + row_base_[static_cast<std::size_t>(y - pad_top_ + dy)];
+        for (int dx = 0; dx < kernel_; ++dx) {
+          const std::size_t* cols = col_base_.data() + (x - pad_left_ + dx);
+          const float* p0 = row + cols[0];
+          const float* p1 = row + cols[1];
+          const float* w =
+              weights_.data() + static_cast<std::size_t>(dy * kernel_ + dx) * tap_floats;
+          for (int j = 0; j < chunks_; ++j) {
+            const std::size_t o = static_cast<std::size_t>(j) * chunk_stride_;
+            const float* wj = w + static_cast<std::size_t>(j) * 4 * Run;
 #pragma GCC unroll 2
-              for (int r = 0; r < Run; r += 8) {
-                const __m256 v0 = _mm256_loadu_ps(p0 + o + r), v1 = _mm256_loadu_ps(p1 + o + r);
-                const __m256 w0 = _mm256_loadu_ps(wj + r), w1 = _mm256_loadu_ps(wj + Run + r),
-                             w2 = _mm256_loadu_ps(wj + 2 * Run + r),
-                             w3 = _mm256_loadu_ps(wj + 3 * Run + r);
-                a0 = _mm256_fmadd_ps(v0, w0, a0);
-                a1 = _mm256_fmadd_ps(v0, w1, a1);
-                a2 = _mm256_fmadd_ps(v0, w2, a2);
-                a3 = _mm256_fmadd_ps(v0, w3, a3);
-                b0 = _mm256_fmadd_ps(v1, w0, b0);
-                b1 = _mm256_fmadd_ps(v1, w1, b1);
-                b2 = _mm256_fmadd_ps(v1, w2, b2);
-                b3 = _mm256_fmadd_ps(v1, w3, b3);
-              }
+            for (int r = 0; r < Run; r += 8) {
+              const __m256 v0 = _mm256_loadu_ps(p0 + o + r), v1 = _mm256_loadu_ps(p1 + o + r);
+              const __m256 w0 = _mm256_loadu_ps(wj + r), w1 = _mm256_loadu_ps(wj + Run + r),
+                           w2 = _mm256_loadu_ps(wj + 2 * Run + r),
+                           w3 = _mm256_loadu_ps(wj + 3 * Run + r);
+              a0 = _mm256_fmadd_ps(v0, w0, a0);
+              a1 = _mm256_fmadd_ps(v0, w1, a1);
+              a2 = _mm256_fmadd_ps(v0, w2, a2);
+              a3 = _mm256_fmadd_ps(v0, w3, a3);
+              b0 = _mm256_fmadd_ps(v1, w0, b0);
+              b1 = _mm256_fmadd_ps(v1, w1, b1);
+              b2 = _mm256_fmadd_ps(v1, w2, b2);
+              b3 = _mm256_fmadd_ps(v1, w3, b3);
             }
           }
         }
-        float r0[4], r1[4];
-        _mm_storeu_ps(r0, _mm_add_ps(sum4(a0, a1, a2, a3), bias));
-        _mm_storeu_ps(r1, _mm_add_ps(sum4(b0, b1, b2, b3), bias));
-        const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(out_w_) +
-                              static_cast<std::size_t>(x);
-        for (std::size_t h = 0; h < 4; ++h) {
-          out[h * plane + o] = r0[h];
-          out[h * plane + o + 1] = r1[h];
-        }
+      }
+      float r0[4], r1[4];
+      _mm_storeu_ps(r0, _mm_add_ps(sum4(a0, a1, a2, a3), bias));
+      _mm_storeu_ps(r1, _mm_add_ps(sum4(b0, b1, b2, b3), bias));
+      const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(out_w_) +
+                            static_cast<std::size_t>(x);
+      for (std::size_t h = 0; h < 4; ++h) {
+        out[h * plane + o] = r0[h];
+        out[h * plane + o + 1] = r1[h];
       }
     }
-    for (int xx = 0; xx < out_w_; ++xx) {
-      if (rows_inside && xx >= x_begin && xx < x) continue;
-      pixel_generic(phases, out, plane, y, xx);
-    }
+  }
+  for (int xx = 0; xx < out_w_; ++xx) {
+    if (rows_inside && xx >= x_begin && xx < x) continue;
+    pixel_generic(phases, out, plane, y, xx);
   }
 }
 
