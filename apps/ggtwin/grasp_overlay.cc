@@ -64,9 +64,16 @@ void write_depth_with_grasp(const std::filesystem::path& png, const DepthImage& 
 }
 
 void write_grasp_overlay(const std::filesystem::path& png, const DepthImage& depth,
-                         const Detection& det) {
+                         const Detection& det, const dataset::BinaryMask* mask,
+                         const std::string& caption) {
   cv::Mat left = depth_to_bgr(depth);
   const int thickness = std::max(1, depth.width / 320);
+  if (mask != nullptr && mask->width == depth.width && mask->height == depth.height) {
+    cv::Mat m(mask->height, mask->width, CV_8U, const_cast<std::uint8_t*>(mask->bits.data()));
+    std::vector<std::vector<cv::Point>> outline;
+    cv::findContours(m.clone(), outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::drawContours(left, outline, -1, cv::Scalar(0, 220, 0), thickness, cv::LINE_AA);
+  }
   for (std::size_t i = det.image_grasps.size(); i-- > 0;) {
     draw_grasp(left, det.image_grasps[i], i == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255),
                thickness);
@@ -81,8 +88,7 @@ void write_grasp_overlay(const std::filesystem::path& png, const DepthImage& dep
   }
   cv::Mat both;
   cv::hconcat(left, right, both);
-  cv::putText(both, "depth + top grasps", {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 0}, 1,
-              cv::LINE_AA);
+  cv::putText(both, caption, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 0}, 1, cv::LINE_AA);
   cv::putText(both, "Q (crop)", {left.cols + 8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255},
               1, cv::LINE_AA);
   write_png_atomically(png, both);
