@@ -16,7 +16,7 @@ namespace ggtwin::cli {
 namespace {
 
 struct TrainArgs {
-  std::string dataset, val, arch = "ggcnn", out, resume;
+  std::string dataset, val, arch = "ggcnn", out, resume, init;
   int epochs = 0;
   int batch = 8;
   double lr = 1e-3;
@@ -57,6 +57,7 @@ int run_train(const TrainArgs& a) {
   o.augment = !a.no_augment;
   o.batches_per_epoch = a.batches_per_epoch;
   o.out_dir = a.out;
+  if (!a.init.empty()) o.init = a.init;
   if (!a.resume.empty()) {
     o.resume = a.resume;
     // The checkpoint decides the architecture; a contradicting --arch is an error.
@@ -117,6 +118,9 @@ void add_train_command(CLI::App& app, Runner& run) {
   cmd->add_option("--seed", a->seed, "Seed of initialisation, shuffling and augmentation")
       ->capture_default_str();
   cmd->add_option("--resume", a->resume, "Continue from a checkpoint OUT/epoch_NNN.ggcnn");
+  cmd->add_option("--init", a->init,
+                  "Start from these weights (fine-tuning): .ggcnn, official PyTorch .pt or Keras "
+                  ".hdf5; the checkpoints record the file");
   cmd->add_option("--batch", a->batch, "Batch size")
       ->capture_default_str()
       ->check(CLI::Range(1, 4096));

@@ -11,6 +11,7 @@
 
 #include "ggcnn/architectures.h"
 #include "ggcnn/model_file.h"
+#include "ggcnn/model_loader.h"
 #include "ggcnn/rectangle_evaluation.h"
 #include "ggcnn/train/trainer.h"
 #include "ggtwin/atomic_file.h"
@@ -137,8 +138,17 @@ std::vector<EpochSummary> train_ggcnn(const ds::GraspDataset& train_set,
   if (train_indices.empty()) throw ggtwin::InputError("the training set is empty");
   if (o.out_dir.empty()) throw ggtwin::InputError("no output folder given");
 
+  if (o.init && o.resume) throw ggtwin::InputError("--init and --resume exclude each other");
   NetworkModel start = initial_model(o.architecture, o.seed);
+  if (o.init) {
+    start = load_network_model(*o.init);
+    if (start.architecture != o.architecture)
+      throw ggtwin::InputError(o.init->string() + ": holds " +
+                               architecture_name(start.architecture) + " weights, not " +
+                               architecture_name(o.architecture));
+  }
   std::uint64_t seed = o.seed;
+  std::string init_from = o.init ? o.init->filename().string() : "";
   int first_epoch = 1;
   json log = json::array();
   double best_accuracy = -1.0;
@@ -153,6 +163,7 @@ std::vector<EpochSummary> train_ggcnn(const ds::GraspDataset& train_set,
     seed = meta["seed"].get<std::uint64_t>();
     if (meta.contains("log") && meta["log"].is_array()) log = meta["log"];
     best_accuracy = meta.value("best_val_accuracy", -1.0);
+    init_from = meta.value("init", std::string());
   }
   std::filesystem::create_directories(o.out_dir);
 
@@ -221,7 +232,8 @@ std::vector<EpochSummary> train_ggcnn(const ds::GraspDataset& train_set,
     }
     s.checkpoint = checkpoint_model_path(o.out_dir, epoch);
     NetworkModel saved = model;
-    saved.source = "ggtwin train, epoch " + std::to_string(epoch);
+    saved.source = "ggtwin train, epoch " + std::to_string(epoch) +
+                   (init_from.empty() ? "" : ", fine-tuned from " + init_from);
     write_model_file(s.checkpoint, saved);
     trainer.save_optimizer(checkpoint_adam_path(s.checkpoint));
     log.push_back(summary_json(s));
@@ -229,6 +241,7 @@ std::vector<EpochSummary> train_ggcnn(const ds::GraspDataset& train_set,
     if (best) best_accuracy = s.val_accuracy;
     const json meta{{"epoch", epoch},
                     {"seed", seed},
+                    {"init", init_from},
                     {"architecture", architecture_name(start.architecture)},
                     {"steps", trainer.steps()},
                     {"batch_size", o.batch_size},

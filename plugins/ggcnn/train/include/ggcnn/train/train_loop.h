@@ -36,7 +36,10 @@ struct TrainOptions {
   int val_top_k = 1;
   std::filesystem::path out_dir;
   std::optional<std::filesystem::path> resume;  // an epoch_EEE.ggcnn checkpoint
-  bool progress = true;                         // a progress bar on stderr
+  // Start from these weights instead of a fresh initialisation (fine-tuning): any file
+  // the detector reads (.ggcnn, official PyTorch .pt, Keras .hdf5); not with resume.
+  std::optional<std::filesystem::path> init;
+  bool progress = true;  // a progress bar on stderr
 };
 
 struct EpochSummary {
