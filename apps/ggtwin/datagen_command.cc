@@ -14,6 +14,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/sim/datagen/dataset_generator.h"
 #include "ggtwin/sim/datagen/jacquard_export.h"
+#include "sensor_stats.h"
 
 namespace ggtwin::cli {
 namespace {
@@ -25,6 +26,11 @@ struct DatagenArgs {
   std::uint64_t seed = 1;
   int threads = 1, grasps = 24, crop = 400;
   bool quiet = false;
+  bool sensor_stats = false, json = false;
+  bool no_sensor_randomisation = false, no_distractors = false;
+  std::string camera_classes = "sr300,d435,primesense,f200";
+  std::string real;
+  std::size_t stats_images = 40;
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -69,8 +75,7 @@ int run_export(const DatagenArgs& a) {
   return kExitOk;
 }
 
-int run_datagen(const DatagenArgs& a) {
-  if (!a.exporter.empty() || !a.from.empty()) return run_export(a);
+sim::datagen::DatagenOptions options_from(const DatagenArgs& a) {
   sim::datagen::DatagenOptions o;
   o.out_dir = a.out;
   o.images = a.images;
@@ -83,6 +88,25 @@ int run_datagen(const DatagenArgs& a) {
   o.image.candidates.count = a.grasps;
   if (a.crop < 0) throw InputError("--crop: must not be negative");
   o.image.crop_px = a.crop;
+  o.image.sensor.enabled = !a.no_sensor_randomisation;
+  o.image.sensor.classes = split_list(a.camera_classes);
+  for (const std::string& c : o.image.sensor.classes) (void)sim::datagen::camera_class(c);
+  if (o.image.sensor.classes.empty()) throw InputError("--camera-classes: no class given");
+  o.image.scene.distractors.enabled = !a.no_distractors;
+  return o;
+}
+
+int run_datagen(const DatagenArgs& a) {
+  if (!a.exporter.empty() || !a.from.empty()) return run_export(a);
+  if (a.sensor_stats) {
+    SensorStatsArgs s;
+    s.twin = options_from(a);
+    s.twin_frames = a.stats_images;
+    s.real_dir = a.real;
+    s.json = a.json;
+    return run_sensor_stats(s);
+  }
+  const sim::datagen::DatagenOptions o = options_from(a);
   const bool tty = !a.quiet && isatty(STDERR_FILENO) == 1;
   const auto summary = sim::datagen::generate_dataset(o, [&](const auto& p) {
     if (!a.quiet) report_progress(p, tty);
@@ -128,6 +152,25 @@ void add_datagen_command(CLI::App& app, Runner& run) {
                 "Convert the dataset at --from to this format in --out instead (jacquard)");
   c->add_option("--from", args->from, "With --export: the ggtwin dataset to convert");
   c->add_flag("--quiet", args->quiet, "No progress lines");
+  c->add_option("--camera-classes", args->camera_classes,
+                "Cameras drawn per image: sr300, d435, primesense, f200 "
+                "(core/sim/src/datagen/DATAGEN.md)")
+      ->capture_default_str();
+  c->add_flag("--no-sensor-randomisation", args->no_sensor_randomisation,
+              "Every image from the simulated SR300 alone (no other cameras, cut-offs, "
+              "registration holes, hole patches or flying pixels)");
+  c->add_flag("--no-distractors", args->no_distractors,
+              "No bin walls, steps, fixtures or border views");
+  c->add_flag("--sensor-stats", args->sensor_stats,
+              "Print the depth imperfections (holes, hole patches, noise against depth, depth "
+              "step, flying pixels) of the twin's frames beside real frames'; writes nothing");
+  c->add_option("--real", args->real,
+                "With --sensor-stats: real frame folders (depth_m.npy, mask.png, intrinsics.json); "
+                "default the shared data's real_depth");
+  c->add_option("--stats-images", args->stats_images,
+                "With --sensor-stats: twin frames to measure (images 0..N-1 of --seed)")
+      ->capture_default_str();
+  c->add_flag("--json", args->json, "With --sensor-stats: print the figures as JSON");
   c->callback([args, &run] { run = [args] { return run_datagen(*args); }; });
 }
 

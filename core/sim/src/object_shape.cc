@@ -150,13 +150,14 @@ std::unique_ptr<ObjectShape> build_object_shape(const ObjectSpec& spec) {
     tmp.addChildShape(c.T, c.shape);
     const double share =
         total > 0.0 ? c.volume_m3 / total : 1.0 / static_cast<double>(children.size());
-    masses.push_back(s(spec.mass_kg * share));
+    // A static body (mass 0) still needs a frame at its parts' centre: unit mass places it.
+    masses.push_back(s((spec.mass_kg > 0.0 ? spec.mass_kg : 1.0) * share));
   }
   btTransform principal;
   btVector3 inertia;
   tmp.calculatePrincipalAxisTransform(&masses[0], principal, inertia);
   out->T_object_com = principal;
-  out->inertia_kgm2 = inertia;
+  out->inertia_kgm2 = spec.mass_kg > 0.0 ? inertia : btVector3(0, 0, 0);
   out->compound = std::make_unique<btCompoundShape>(true, static_cast<int>(children.size()));
   const btTransform com_object = principal.inverse();
   for (const auto& c : children) out->compound->addChildShape(com_object * c.T, c.shape);

@@ -34,10 +34,10 @@ struct ShapePart {
 };
 
 struct ObjectSpec {
-  std::string name;  // lower_snake_case, unique within its set, e.g. "golf_ball"
-  std::string set;   // e.g. "household"
-  double mass_kg = 0.1;
-  double friction = 0.8;             // Coulomb coefficient (Bullet combines by product)
+  std::string name;       // lower_snake_case, unique within its set, e.g. "golf_ball"
+  std::string set;        // e.g. "household"
+  double mass_kg = 0.1;   // 0: a static body (fixtures; manifests require a positive mass)
+  double friction = 0.8;  // Coulomb coefficient (Bullet combines by product)
   double rolling_friction = 0.0005;  // m; stops spheres rolling forever
   // m; torsional friction about the contact normal. Flat contacts resist turning through
   // their several contact points; a sphere's single point needs this, or a ball dropped

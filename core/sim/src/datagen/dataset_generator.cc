@@ -76,7 +76,9 @@ json settings_json(const DatagenOptions& o, const ImageOptions& io) {
               {"lift_m", io.trial.lift_m},
               {"camera_height_m", {io.scene.camera_height_min_m, io.scene.camera_height_max_m}},
               {"camera_max_tilt_deg", io.scene.camera_max_tilt_rad * 180.0 / M_PI},
-              {"imperfections", io.camera.noise}};
+              {"imperfections", io.camera.noise},
+              {"sensor_randomisation", io.sensor.enabled ? json(io.sensor.classes) : json(false)},
+              {"distractors", io.scene.distractors.enabled}};
 }
 
 struct Totals {
@@ -114,7 +116,40 @@ std::size_t existing_count(const std::filesystem::path& dir, std::uint64_t seed,
   return m.count;
 }
 
+ImageOptions resolve_image_options(const DatagenOptions& options) {
+  ImageOptions io = options.image;
+  io.scene.kind = parse_scene_kind(options.scene);
+  if (io.scene.kind == SceneKind::bare)
+    throw InputError("--scene: use --objects none for a bare table");
+  resolve_objects(options.objects, io.scene);
+  io.renderer = resolve_renderer(options.renderer);
+  return io;
+}
+
+RobotModel load_robot(const DatagenOptions& options) {
+  const std::filesystem::path urdf =
+      options.robot_urdf.empty() ? default_robot_urdf() : options.robot_urdf;
+  if (!std::filesystem::is_regular_file(urdf))
+    throw InputError("--robot: no URDF at " + urdf.string());
+  return RobotModel::from_urdf_file(urdf);
+}
+
 }  // namespace
+
+std::vector<DepthImage> render_dataset_frames(const DatagenOptions& options, std::size_t count,
+                                              const std::function<void(std::size_t)>& on_frame) {
+  const ImageOptions io = resolve_image_options(options);
+  const RobotModel robot = load_robot(options);
+  ImageGenerator gen(io, robot);
+  std::vector<DepthImage> frames;
+  frames.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    Rng rng(image_seed(options.seed, i));
+    frames.push_back(std::move(gen.render_frame(rng).depth));
+    if (on_frame) on_frame(i + 1);
+  }
+  return frames;
+}
 
 DatagenSummary generate_dataset(const DatagenOptions& options,
                                 const std::function<void(const DatagenProgress&)>& on_image) {
@@ -128,17 +163,8 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
   if (options.image.candidates.count < 1 || options.image.candidates.count > 1000)
     throw InputError("--grasps-per-image: must be in [1, 1000]");
 
-  ImageOptions io = options.image;
-  io.scene.kind = parse_scene_kind(options.scene);
-  if (io.scene.kind == SceneKind::bare)
-    throw InputError("--scene: use --objects none for a bare table");
-  resolve_objects(options.objects, io.scene);
-  io.renderer = resolve_renderer(options.renderer);
-  const std::filesystem::path urdf =
-      options.robot_urdf.empty() ? default_robot_urdf() : options.robot_urdf;
-  if (!std::filesystem::is_regular_file(urdf))
-    throw InputError("--robot: no URDF at " + urdf.string());
-  const RobotModel robot = RobotModel::from_urdf_file(urdf);
+  const ImageOptions io = resolve_image_options(options);
+  const RobotModel robot = load_robot(options);
 
   const json settings = settings_json(options, io);
   Totals totals;

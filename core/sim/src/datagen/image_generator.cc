@@ -49,18 +49,31 @@ ImageGenerator::ImageGenerator(const ImageOptions& options, const RobotModel& ro
 
 ImageGenerator::~ImageGenerator() = default;
 
+SceneFrame ImageGenerator::render_frame(Rng& rng) {
+  SceneFrame f;
+  f.scene = make_scene(options_.scene, options_.world, rng);
+  const std::uint64_t camera_seed = rng.fork();
+  f.world = build_scene_world(f.scene, options_.world);
+  BulletWorld& world = *f.world;
+  const DrawnSensor sensor = draw_sensor(options_.sensor, options_.camera, options_.image_width_px,
+                                         options_.image_height_px, rng);
+  f.intrinsics = sensor.intrinsics;
+  f.camera_class = sensor.class_name;
+  RenderMeshCache cache;
+  const RenderedDepth clean = renderer_->render(collect_render_scene(world, cache, false),
+                                                f.intrinsics, f.scene.T_base_camera);
+  f.depth = apply_drawn_sensor(clean, sensor, options_.sensor, camera_seed);
+  return f;
+}
+
 GeneratedImage ImageGenerator::generate(std::uint64_t dataset_seed, std::size_t index) {
   const std::uint64_t seed = image_seed(dataset_seed, index);
   Rng rng(seed);
-  const Scene scene = make_scene(options_.scene, options_.world, rng);
-  const std::uint64_t camera_seed = rng.fork();
-  const auto world = build_scene_world(scene, options_.world);
-
-  CameraIntrinsics K = sr300_intrinsics(options_.image_width_px, options_.image_height_px);
-  RenderMeshCache cache;
-  const RenderedDepth clean =
-      renderer_->render(collect_render_scene(*world, cache, false), K, scene.T_base_camera);
-  DepthImage depth = apply_sr300_model(clean, K, options_.camera, camera_seed, 0);
+  SceneFrame frame = render_frame(rng);
+  const Scene& scene = frame.scene;
+  const std::unique_ptr<BulletWorld>& world = frame.world;
+  DepthImage depth = std::move(frame.depth);
+  CameraIntrinsics K = frame.intrinsics;
   crop_centre(depth, K, options_.crop_px);
 
   GeneratedImage out;
@@ -102,6 +115,7 @@ GeneratedImage ImageGenerator::generate(std::uint64_t dataset_seed, std::size_t 
   nlohmann::json meta;
   meta["image_seed"] = seed;
   meta["scene"] = scene_kind_name(scene.kind);
+  meta["camera_class"] = frame.camera_class;
   nlohmann::json names = nlohmann::json::array();
   for (const ObjectSpec& o : scene.objects) names.push_back(o.set + "/" + o.name);
   meta["objects"] = names;

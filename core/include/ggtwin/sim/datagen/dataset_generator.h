@@ -49,4 +49,11 @@ struct DatagenSummary {
 DatagenSummary generate_dataset(const DatagenOptions& options,
                                 const std::function<void(const DatagenProgress&)>& on_image = {});
 
+// The whole depth frames of images 0 .. count-1 of the dataset `options` describes, as the
+// generator renders them, without labelling any grasp (`ggtwin datagen --sensor-stats`);
+// `on_frame(done)` after each.
+std::vector<DepthImage> render_dataset_frames(
+    const DatagenOptions& options, std::size_t count,
+    const std::function<void(std::size_t)>& on_frame = {});
+
 }  // namespace ggtwin::sim::datagen

@@ -16,6 +16,7 @@
 #include "ggtwin/sim/datagen/datagen_scene.h"
 #include "ggtwin/sim/datagen/grasp_candidates.h"
 #include "ggtwin/sim/datagen/grasp_trial.h"
+#include "ggtwin/sim/datagen/sensor_randomisation.h"
 #include "ggtwin/sim/render_depth.h"
 #include "ggtwin/sim/robot_model.h"
 #include "ggtwin/sim/sr300_model.h"
@@ -28,6 +29,7 @@ struct ImageOptions {
   TrialOptions trial;
   BulletWorldConfig world;
   Sr300Options camera;                              // imperfections on by default
+  SensorRandomisationOptions sensor;                // other cameras' looks, on by default
   std::string renderer = "egl";                     // egl | raycast (the backend actually used)
   int image_width_px = 640, image_height_px = 480;  // the SR300 depth stream
   int crop_px = 400;  // stored: the centred square the detector crops (ggcnn crop_px), 0 = whole
@@ -46,6 +48,15 @@ struct GeneratedImage {
   ImageStats stats;
 };
 
+// What the camera saw of one image's scene, before the crop.
+struct SceneFrame {
+  Scene scene;
+  std::unique_ptr<BulletWorld> world;  // the scene's objects at their settled poses
+  DepthImage depth;                    // the whole frame, imperfections applied
+  CameraIntrinsics intrinsics;
+  std::string camera_class;  // the drawn camera (sensor_randomisation.h)
+};
+
 class ImageGenerator {
  public:
   ImageGenerator(const ImageOptions& options, const RobotModel& robot);
@@ -54,6 +65,9 @@ class ImageGenerator {
   ImageGenerator& operator=(const ImageGenerator&) = delete;
 
   GeneratedImage generate(std::uint64_t dataset_seed, std::size_t index);
+  // The scene and depth frame of an image, drawn from `rng` (seeded with image_seed())
+  // exactly as generate() draws them; `rng` then goes on with the grasp candidates.
+  SceneFrame render_frame(Rng& rng);
   [[nodiscard]] const std::string& renderer_name() const { return renderer_name_; }
 
  private:
