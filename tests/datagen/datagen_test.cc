@@ -91,11 +91,18 @@ TEST(DatagenSeed, ImageSeedsDependOnSeedAndIndexOnly) {
 }
 
 TEST_F(Datagen, BoxOnTheTableYieldsPositivesAndNegatives) {
-  const dataset::GgtwinManifest m = dataset::read_ggtwin_manifest(box_dataset());
+  // The plain SR300 over a bare table, so that every image shows the box whole; the
+  // other cameras' looks and the distractors are pinned in sensor_randomisation_test.cc.
+  const fs::path plain = test::scratch_dir("datagen_box5_plain_" + std::to_string(getpid()));
+  DatagenOptions o = box_options(plain, 5, 1);
+  o.image.sensor.enabled = false;
+  o.image.scene.distractors.enabled = false;
+  generate_dataset(o);
+  const dataset::GgtwinManifest m = dataset::read_ggtwin_manifest(plain);
   ASSERT_EQ(m.count, 5U);
   int negatives = 0;
   for (std::size_t i = 0; i < m.count; ++i) {
-    const dataset::GgtwinImage img = dataset::read_ggtwin_image(box_dataset(), i);
+    const dataset::GgtwinImage img = dataset::read_ggtwin_image(plain, i);
     EXPECT_EQ(img.depth_m.width, 400);
     EXPECT_EQ(img.intrinsics.width, 400);
     ASSERT_EQ(img.grasps.size(), 10U) << "image " << i;
@@ -110,9 +117,24 @@ TEST_F(Datagen, BoxOnTheTableYieldsPositivesAndNegatives) {
   }
   EXPECT_GT(negatives, 0);
   // The trainer's reader (--dataset ggtwin:DIR) opens it.
-  const auto ds = dataset::open_dataset("ggtwin:" + box_dataset().string());
+  const auto ds = dataset::open_dataset("ggtwin:" + plain.string());
   ASSERT_EQ(ds->size(), 5U);
   EXPECT_FALSE(ds->load(0).positives.empty());
+}
+
+TEST_F(Datagen, RandomisedImagesStillHoldTheBoxAndAllHaveDepthAndGrasps) {
+  const dataset::GgtwinManifest m = dataset::read_ggtwin_manifest(box_dataset());
+  ASSERT_EQ(m.count, 5U);
+  int positives = 0;
+  for (std::size_t i = 0; i < m.count; ++i) {
+    const dataset::GgtwinImage img = dataset::read_ggtwin_image(box_dataset(), i);
+    ASSERT_EQ(img.grasps.size(), 10U) << "image " << i;
+    std::size_t valid = 0;
+    for (const float z : img.depth_m.depth_m) valid += DepthImage::valid(z) ? 1 : 0;
+    EXPECT_GT(valid, img.depth_m.depth_m.size() / 20) << "image " << i << " has no depth";
+    for (const auto& g : img.grasps) positives += g.success ? 1 : 0;
+  }
+  EXPECT_GT(positives, 0);
 }
 
 TEST_F(Datagen, BareTableHasNoPositives) {

@@ -43,14 +43,14 @@ DrawnSensor plain_sensor(const std::string& cls = "sr300") {
   o.max_patches = 0;
   o.flying_max_fraction = 0.0;
   Rng rng(5);
-  return draw_sensor(o, Sr300Options{}, 640, 480, rng);
+  return draw_sensor(o, Sr300Options{}, 640, 480, 0.6, rng);
 }
 
 TEST(SensorRandomisation, OffDrawsNothingAndIsThePlainSr300Model) {
   SensorRandomisationOptions off;
   off.enabled = false;
   Rng a(3), b(3);
-  const DrawnSensor d = draw_sensor(off, Sr300Options{}, 640, 480, a);
+  const DrawnSensor d = draw_sensor(off, Sr300Options{}, 640, 480, 0.6, a);
   EXPECT_EQ(a.next(), b.next()) << "a disabled randomisation must not consume draws";
   EXPECT_EQ(d.class_name, "sr300");
   EXPECT_DOUBLE_EQ(d.intrinsics.fx, sr300_intrinsics(640, 480).fx);
@@ -70,7 +70,7 @@ TEST(SensorRandomisation, EveryCameraClassIsDrawnWithItsIntrinsics) {
   int cut = 0;
   for (std::uint64_t s = 0; s < 400; ++s) {
     Rng rng(s);
-    const DrawnSensor d = draw_sensor(o, Sr300Options{}, 640, 480, rng);
+    const DrawnSensor d = draw_sensor(o, Sr300Options{}, 640, 480, 0.6, rng);
     ++seen[d.class_name];
     EXPECT_DOUBLE_EQ(d.intrinsics.fx, camera_class(d.class_name).intrinsics.fx);
     EXPECT_DOUBLE_EQ(d.camera.depth_unit_m, camera_class(d.class_name).depth_unit_m);
@@ -81,18 +81,34 @@ TEST(SensorRandomisation, EveryCameraClassIsDrawnWithItsIntrinsics) {
   }
   ASSERT_EQ(seen.size(), 4u);
   for (const auto& [name, n] : seen) EXPECT_GT(n, 60) << name;
-  // The cut-off probability is 0.5; every drawn limit (0.45-1.2 m) is nearer than the
-  // classes' own.
+  // The cut-off probability is 0.5; every drawn limit (0.63-0.96 m for the table at
+  // 0.6 m) is nearer than the classes' own.
   EXPECT_GT(cut, 160);
   EXPECT_LT(cut, 240);
   // Scaled to another image size, the intrinsics scale with it.
   Rng rng(1);
   SensorRandomisationOptions d435;
   d435.classes = {"d435"};
-  const DrawnSensor half = draw_sensor(d435, Sr300Options{}, 320, 240, rng);
+  const DrawnSensor half = draw_sensor(d435, Sr300Options{}, 320, 240, 0.6, rng);
   EXPECT_NEAR(half.intrinsics.fx, 616.4 / 2, 1e-9);
   EXPECT_EQ(half.intrinsics.width, 320);
   EXPECT_THROW(camera_class("kinect_v9"), InputError);
+}
+
+TEST(SensorRandomisation, NoCameraIsDrawnThatCannotSeeTheTableAtTheCentre) {
+  SensorRandomisationOptions o;
+  std::set<std::string> near, far;
+  for (std::uint64_t s = 0; s < 200; ++s) {
+    Rng a(s), b(s);
+    const DrawnSensor close = draw_sensor(o, Sr300Options{}, 640, 480, 0.28, a);
+    near.insert(close.class_name);
+    far.insert(draw_sensor(o, Sr300Options{}, 640, 480, 0.8, b).class_name);
+    // A cut-off keeps the table at the centre in range.
+    EXPECT_GT(close.camera.max_range_m, 0.28);
+  }
+  // At 0.28 m only the SR300 (0.15 m minimum range) sees a table with 12 cm to spare.
+  EXPECT_EQ(near, (std::set<std::string>{"sr300"}));
+  EXPECT_EQ(far.size(), 4u);
 }
 
 TEST(SensorRandomisation, RegistrationLeavesARegularLatticeOfHoleRowsAndColumns) {

@@ -30,6 +30,21 @@ void crop_centre(DepthImage& depth, CameraIntrinsics& K, int crop_px) {
   K.height = side;
 }
 
+// A stored crop needs this share of valid pixels to be worth learning from.
+constexpr double kMinValidCropFraction = 0.05;
+
+double valid_fraction_in_crop(const DepthImage& depth, int crop_px) {
+  const int side = crop_px > 0 ? std::min({crop_px, depth.width, depth.height})
+                               : std::min(depth.width, depth.height);
+  const int u0 = crop_px > 0 ? (depth.width - side) / 2 : 0;
+  const int v0 = crop_px > 0 ? (depth.height - side) / 2 : 0;
+  const int w = crop_px > 0 ? side : depth.width, h = crop_px > 0 ? side : depth.height;
+  std::size_t valid = 0;
+  for (int v = v0; v < v0 + h; ++v)
+    for (int u = u0; u < u0 + w; ++u) valid += DepthImage::valid(depth.at(v, u)) ? 1 : 0;
+  return static_cast<double>(valid) / (static_cast<double>(w) * h);
+}
+
 }  // namespace
 
 std::filesystem::path default_robot_urdf() {
@@ -55,14 +70,34 @@ SceneFrame ImageGenerator::render_frame(Rng& rng) {
   const std::uint64_t camera_seed = rng.fork();
   f.world = build_scene_world(f.scene, options_.world);
   BulletWorld& world = *f.world;
+  // Depth of the table at the image centre, along the optical axis.
+  const Eigen::Vector3d axis = f.scene.T_base_camera.linear().col(2);
+  const double aim_depth_m =
+      axis.z() < -1e-6
+          ? (world.table_top_z_m() - f.scene.T_base_camera.translation().z()) / axis.z()
+          : 1.0;
   const DrawnSensor sensor = draw_sensor(options_.sensor, options_.camera, options_.image_width_px,
-                                         options_.image_height_px, rng);
+                                         options_.image_height_px, aim_depth_m, rng);
   f.intrinsics = sensor.intrinsics;
   f.camera_class = sensor.class_name;
   RenderMeshCache cache;
   const RenderedDepth clean = renderer_->render(collect_render_scene(world, cache, false),
                                                 f.intrinsics, f.scene.T_base_camera);
   f.depth = apply_drawn_sensor(clean, sensor, options_.sensor, camera_seed);
+  if (valid_fraction_in_crop(f.depth, options_.crop_px) < kMinValidCropFraction) {
+    // The draws left next to nothing in the crop (artefacts on artefacts): the plain
+    // SR300 instead, so that every stored image has depth to learn from.
+    SensorRandomisationOptions plain = options_.sensor;
+    plain.enabled = false;
+    Rng unused(0);
+    const DrawnSensor sr300 = draw_sensor(plain, options_.camera, options_.image_width_px,
+                                          options_.image_height_px, aim_depth_m, unused);
+    f.intrinsics = sr300.intrinsics;
+    f.camera_class = "sr300 (fallback)";
+    const RenderedDepth again = renderer_->render(collect_render_scene(world, cache, false),
+                                                  f.intrinsics, f.scene.T_base_camera);
+    f.depth = apply_drawn_sensor(again, sr300, plain, camera_seed);
+  }
   return f;
 }
 

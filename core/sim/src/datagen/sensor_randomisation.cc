@@ -128,14 +128,21 @@ std::vector<bool> registration_holes(int width_px, int height_px, double scale) 
 }
 
 DrawnSensor draw_sensor(const SensorRandomisationOptions& o, const Sr300Options& base, int width_px,
-                        int height_px, Rng& rng) {
+                        int height_px, double aim_depth_m, Rng& rng) {
   DrawnSensor d;
   d.camera = base;
   d.intrinsics = sr300_intrinsics(width_px, height_px);
   if (!o.enabled) return d;
   if (o.classes.empty()) throw InputError("sensor randomisation: no camera class to draw");
-  const CameraClass& c = camera_class(o.classes[static_cast<std::size_t>(
-      rng.uniform_int(0, static_cast<int>(o.classes.size()) - 1))]);
+  std::vector<const CameraClass*> eligible;
+  for (const std::string& name : o.classes) {
+    const CameraClass& k = camera_class(name);
+    if (k.min_range_m + o.min_range_room_m <= aim_depth_m) eligible.push_back(&k);
+  }
+  const int pick = rng.uniform_int(0, static_cast<int>(o.classes.size()) - 1);
+  const CameraClass& c = eligible.empty()
+                             ? camera_class("sr300")
+                             : *eligible[static_cast<std::size_t>(pick) % eligible.size()];
   d.class_name = c.name;
   d.stereo_left_band = c.stereo_left_band;
   d.intrinsics = scaled(c.intrinsics, width_px, height_px);
@@ -148,7 +155,7 @@ DrawnSensor draw_sensor(const SensorRandomisationOptions& o, const Sr300Options&
   // Every draw is made whether or not it is used, so that one option does not shift the
   // others' draws.
   const bool cutoff = rng.chance(o.cutoff_probability);
-  const double cutoff_m = rng.uniform(o.cutoff_min_m, o.cutoff_max_m);
+  const double cutoff_m = aim_depth_m * rng.uniform(o.cutoff_min_ratio, o.cutoff_max_ratio);
   if (cutoff)
     d.camera.max_range_m =
         std::max(d.camera.min_range_m + 0.05, std::min(d.camera.max_range_m, cutoff_m));

@@ -47,9 +47,13 @@ const CameraClass& camera_class(const std::string& name);  // InputError for an 
 struct SensorRandomisationOptions {
   bool enabled = true;  // false: the plain SR300 model, as the simulated camera plugin uses
   std::vector<std::string> classes = {"sr300", "d435", "primesense", "f200"};  // drawn uniformly
-  // Range cut-off: with this probability the far limit is drawn in [min, max] m.
+  // Only classes whose minimum range lies this far before the table at the image centre
+  // are drawn: a camera set up that close sees nothing.
+  double min_range_room_m = 0.12;
+  // Range cut-off: with this probability the far limit is drawn in [min, max] times the
+  // depth of the table at the image centre (what is aimed at stays in range).
   double cutoff_probability = 0.5;
-  double cutoff_min_m = 0.45, cutoff_max_m = 1.2;
+  double cutoff_min_ratio = 1.05, cutoff_max_ratio = 1.6;
   // Registered to colour: with this probability (f200: always) at a colour/depth focal
   // ratio drawn in [min, max].
   double registration_probability = 0.35;
@@ -77,10 +81,11 @@ struct DrawnSensor {
   std::uint64_t artefact_seed = 0;
 };
 
-// Draws the image's camera from `rng` (`base`: the SR300 options otherwise used).
-// With options.enabled false: the SR300 with `base`, nothing drawn from rng.
+// Draws the image's camera from `rng` (`base`: the SR300 options otherwise used) for a
+// view whose image centre sees the table at `aim_depth_m`. With options.enabled false:
+// the SR300 with `base`, nothing drawn from rng.
 DrawnSensor draw_sensor(const SensorRandomisationOptions& options, const Sr300Options& base,
-                        int width_px, int height_px, Rng& rng);
+                        int width_px, int height_px, double aim_depth_m, Rng& rng);
 
 // The frame the drawn camera delivers for `clean`: the SR300 model with the class's
 // options, then registration holes, hole patches and flying pixels.
