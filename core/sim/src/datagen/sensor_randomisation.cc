@@ -139,10 +139,12 @@ DrawnSensor draw_sensor(const SensorRandomisationOptions& o, const Sr300Options&
     const CameraClass& k = camera_class(name);
     if (k.min_range_m + o.min_range_room_m <= aim_depth_m) eligible.push_back(&k);
   }
-  const int pick = rng.uniform_int(0, static_cast<int>(o.classes.size()) - 1);
-  const CameraClass& c = eligible.empty()
-                             ? camera_class("sr300")
-                             : *eligible[static_cast<std::size_t>(pick) % eligible.size()];
+  // One draw whatever is eligible, uniform over the eligible classes (none: the SR300,
+  // the class with the shortest minimum range).
+  const auto pick =
+      static_cast<std::size_t>(rng.uniform01() * static_cast<double>(eligible.size()));
+  const CameraClass& c =
+      eligible.empty() ? camera_class("sr300") : *eligible[std::min(pick, eligible.size() - 1)];
   d.class_name = c.name;
   d.stereo_left_band = c.stereo_left_band;
   d.intrinsics = scaled(c.intrinsics, width_px, height_px);
