@@ -33,16 +33,12 @@ void crop_centre(DepthImage& depth, CameraIntrinsics& K, int crop_px) {
 // A stored crop needs this share of valid pixels to be worth learning from.
 constexpr double kMinValidCropFraction = 0.05;
 
-double valid_fraction_in_crop(const DepthImage& depth, int crop_px) {
-  const int side = crop_px > 0 ? std::min({crop_px, depth.width, depth.height})
-                               : std::min(depth.width, depth.height);
-  const int u0 = crop_px > 0 ? (depth.width - side) / 2 : 0;
-  const int v0 = crop_px > 0 ? (depth.height - side) / 2 : 0;
-  const int w = crop_px > 0 ? side : depth.width, h = crop_px > 0 ? side : depth.height;
-  std::size_t valid = 0;
-  for (int v = v0; v < v0 + h; ++v)
-    for (int u = u0; u < u0 + w; ++u) valid += DepthImage::valid(depth.at(v, u)) ? 1 : 0;
-  return static_cast<double>(valid) / (static_cast<double>(w) * h);
+// The share of valid pixels in what crop_centre() stores of `depth`.
+double valid_fraction_in_crop(DepthImage depth, int crop_px) {
+  CameraIntrinsics unused;
+  crop_centre(depth, unused, crop_px);
+  const auto valid = std::count_if(depth.depth_m.begin(), depth.depth_m.end(), DepthImage::valid);
+  return static_cast<double>(valid) / static_cast<double>(depth.depth_m.size());
 }
 
 }  // namespace
