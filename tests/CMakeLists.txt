@@ -36,7 +36,7 @@ set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES TIMEOUT 300)
 ggtwin_add_test_suite(sim_world_tests sim_world ggtwin::sim)
 ggtwin_add_test_suite(sim_robot_tests sim_robot ggtwin::sim)
 ggtwin_add_test_suite(sim_camera_tests sim_camera ggtwin::sim)
-# Grasp-experiment protocols (issue 7): movement/kinematic-error draws, runner via the CLI.
+# Grasp-experiment protocols: movement/kinematic-error draws, runner via the CLI.
 ggtwin_add_test_suite(grasp_protocol_tests grasp_protocols ggtwin::sim)
 foreach(suite sim_world_tests sim_robot_tests sim_camera_tests grasp_protocol_tests)
   if(TARGET ${suite})
@@ -74,14 +74,14 @@ if(TARGET ggcnn_train)
   ggtwin_add_test_suite(ggcnn_train_tests ggcnn_train ggcnn_train)
 endif()
 
-# Real-hardware plugins (issue 9): SDK plugins against fake vendor libraries, ROS1 bridge
+# Real-hardware plugins: SDK plugins against fake vendor libraries, ROS1 bridge
 # plugins against a real rosmaster and stand-in nodes.
 add_subdirectory(hardware_sdk)
 if(TARGET ggtwin_ros_common)
   add_subdirectory(hardware_ros)
 endif()
 
-# Dataset generation (`ggtwin datagen`, issue 8): small datasets with real physics and rendering.
+# Dataset generation (`ggtwin datagen`): small datasets with real physics and rendering.
 ggtwin_add_test_suite(datagen_tests datagen ggtwin::sim)
 if(TARGET datagen_tests)
   target_include_directories(datagen_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")

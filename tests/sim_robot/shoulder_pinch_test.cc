@@ -4,7 +4,7 @@
 // friction cone of 0.8, at 39 degrees). The grasp here is the open-loop controller's:
 // descend until the tool is pushed up by 2 N, close with 20 N, lift 25 cm at 0.15 m/s.
 //
-// Two faults of the twin hid this grasp (session 16): the lift test read a compound's
+// Two faults of the twin once hid this grasp: the lift test read a compound's
 // height from boxes turned with it (a mug lifted 9.5 cm read as 1 cm), and a finger
 // capped at its free closing speed while pressing let go on a fast lift.
 #include <gtest/gtest.h>
@@ -101,7 +101,8 @@ int pinches_held(const std::string& gripper) {
   return held;
 }
 
-// Measured (session 16): 9 of 12 held.
+// Most of these pinches hold; the bound leaves a margin below the measured count
+// (docs/design.md) for attempt-level chaos.
 TEST(ShoulderPinch, LiftsTheMugLyingOnItsSide) {
   const int held = pinches_held("sim_gripper");
   std::printf("side-lying mug held in %d of 12 shoulder pinches\n", held);
@@ -109,7 +110,8 @@ TEST(ShoulderPinch, LiftsTheMugLyingOnItsSide) {
 }
 
 // With the finger capped at its free closing speed while it presses (press_rate_mps =
-// max_rate_mps), the pads slide up the shoulders on the lift: 1 of 12 held.
+// max_rate_mps), the pads slide up the shoulders on the lift and few pinches hold
+// (counts in docs/design.md).
 TEST(ShoulderPinch, IsLostOnTheLiftByAFingerThatCannotFollowTheObjectIn) {
   const int held = pinches_held("{plugin: sim_gripper, press_rate_mps: 0.1}");
   std::printf("held in %d of 12 with the finger capped at 0.1 m/s\n", held);

@@ -29,8 +29,8 @@ TEST(BoxDrop, HouseholdObjectsSettleInsideTheWorkspace) {
     EXPECT_LT(p.z(), world.table_top_z_m() + 0.25) << o.name;
   }
   // Twelve in a heap may still shift when the drop hands over (its settling is bounded
-  // by settle_max_s): of the heaps of seeds 1-12, 3 were still moving 1 s later and 1
-  // was 4 s and 8 s later (session 16, objects set down by their lowest point).
+  // by settle_max_s), so they get more time to come to rest here; how many heaps were
+  // still moving, and for how long, is in docs/design.md.
   EXPECT_TRUE(world.settle(4.0));
 }
 

@@ -16,9 +16,8 @@ double grasp_yaw_error(const Eigen::Isometry3d& T_base_tool, double grasp_angle_
 
 // Both controllers' default `grasp_depth_m`: 50 mm, so that the pads reach an object's
 // widest part; pads that meet a ball too far above its middle squeeze it out
-// (FingerHold.HoldsTheBallWhileThePadsMeetItInsideTheFrictionCone). The reference's 20 mm
-// held 155 of 400 static twin attempts, 50 mm 192 (session 6, with the detector's
-// centring).
+// (FingerHold.HoldsTheBallWhileThePadsMeetItInsideTheFrictionCone). The measured
+// comparison with the reference's 20 mm is in docs/design.md.
 inline constexpr double kDefaultGraspDepth_m = 0.05;
 
 // Both controllers' other defaults, which the detector's finger check and the trial

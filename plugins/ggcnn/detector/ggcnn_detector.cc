@@ -10,9 +10,9 @@
 // those that fit, then those across more object than the fingers open to
 // (demote_too_wide) or with something under a finger higher than its tip
 // (check_finger_clearance), then those on the bare table. Tried and left out: turning
-// only too-wide grasps, to the narrowest of all directions (207 against 210 of 400
-// static attempts); moving every grasp along its pads to the middle of an elongated
-// object (better on the household set, worse on the adversarial one).
+// only too-wide grasps, to the narrowest of all directions; moving every grasp along
+// its pads to the middle of an elongated object (better on the household set, worse on
+// the adversarial one). Measurements: docs/design.md.
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -117,9 +117,12 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     clearance_.width_margin_m = p.get_double("clearance_width_margin_m", clearance_.width_margin_m);
     clearance_.max_opening_m = p.get_double("clearance_max_opening_m", clearance_.max_opening_m);
     clearance_.slack_m = p.get_double("clearance_slack_m", clearance_.slack_m);
-    // 15 mm: measured against never (637 against 633 of 800 static attempts, seeds 1, 2).
+    // A finger stopped on something above its tip still grips where this much of the
+    // object stands between the pads above the stop (docs/design.md: why 15 mm).
     clearance_.min_grip_m = p.get_double("clearance_min_grip_m", 0.015);
-    // 50 mm (session 15): 705 against 699 of 800 static attempts, seeds 1, 2.
+    // That leniency holds only across objects at least this wide: beside a narrower
+    // one, what stands under a finger is a step or another part, not the object's own
+    // flank (docs/design.md: why 50 mm).
     lenient_min_extent_m_ = p.get_double("clearance_lenient_min_extent_m", lenient_min_extent_m_);
     const int threads = static_cast<int>(p.get_int("threads", 2));
     if (crop_px_ <= 0) p.fail("crop_px", "must be positive");

@@ -1,7 +1,7 @@
 // Watches the grip through a lift. The lift test judges only the end, where an object
 // held for 25 cm and then dropped and one the fingers never reached read the same ("no
-// object touches the fingers"); of the twin's static failures with the shipped model
-// (session 10) 32 of 73 were drops after the grip had held for part of the lift.
+// object touches the fingers"), though a drop after the grip held for part of the lift
+// is a common failure of its own (counts in docs/design.md).
 #pragma once
 
 #include <algorithm>
