@@ -60,9 +60,11 @@ CycleReport ControlLoop::cycle() {
 
   // The simulated kinematic error distorts the command as a miscalibrated arm would;
   // safety limits come after it, as the last word before the arm.
-  const Eigen::Vector3d v_believed = r.command.v_base_tool.linear_mps;
-  r.command.v_base_tool.linear_mps = I_plus_C_.transpose() * v_believed;
-  believed_minus_real_m_ += (v_believed - r.command.v_base_tool.linear_mps) * period_s_;
+  if (r.command.motion == MotionKind::velocity) {
+    const Eigen::Vector3d v_believed = r.command.v_base_tool.linear_mps;
+    r.command.v_base_tool.linear_mps = I_plus_C_.transpose() * v_believed;
+    believed_minus_real_m_ += (v_believed - r.command.v_base_tool.linear_mps) * period_s_;
+  }
   // Limits apply whatever the controller asked; the report keeps what was sent.
   r.command.v_base_tool =
       safety_.limit(r.command.v_base_tool, obs.T_base_tool.translation(), period_s_);

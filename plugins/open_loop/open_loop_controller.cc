@@ -95,6 +95,7 @@ class OpenLoopController final : public ggtwin::Controller {
     }
     ggtwin::ControlCommand cmd;
     const Eigen::Vector3d p = obs.T_base_tool.translation();
+    const Phase acting = phase_;  // the phase this cycle's command belongs to
     switch (phase_) {
       case Phase::view: {
         const Eigen::Vector3d view(start_xy_m_.x(), start_xy_m_.y(), *view_tool_z_m_);
@@ -160,6 +161,9 @@ class OpenLoopController final : public ggtwin::Controller {
     if ((phase_ == Phase::pregrasp || phase_ == Phase::descend) &&
         obs.time_s - start_time_s_ > max_approach_s_)
       give_up("approach timed out");
+    // The paper's open loop reaches its view and pre-grasp poses, and lifts, by position
+    // moves; only the descent from the pre-grasp pose is velocity control.
+    if (acting != Phase::descend) cmd.motion = ggtwin::MotionKind::pose_move;
     cmd.phase = phase_name(phase_);
     cmd.stage = stage_of(phase_);
     cmd.wants_frames = phase_ == Phase::wait_for_grasp;

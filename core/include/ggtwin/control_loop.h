@@ -27,7 +27,10 @@ class ControlLoop {
   CycleReport cycle();
   [[nodiscard]] double period_s() const { return period_s_; }
   // Kinematic error (paper Sec. VI-D): the arm receives v_c = v * (I + C) for the
-  // linear velocity (v a row vector), C drawn once per attempt. Identity: none. As with
+  // linear velocity (v a row vector) of velocity-controlled commands, C drawn once per
+  // attempt; a `pose_move` command is the arm's own position control and goes
+  // undistorted (the paper's open loop is under error only for its descent from the
+  // pre-grasp pose). Identity: none. As with
   // a wrong kinematic model, the robot's own idea of where its tool and camera are
   // follows the commanded v, not v_c: the controller's tool pose and the frames'
   // camera pose carry the accumulated difference, so only what the camera sees

@@ -29,8 +29,19 @@ enum class GripperCommandKind { none, velocity, width };
 enum class AttemptStage { approach, close, lift, done };
 const char* to_string(AttemptStage stage);
 
+// How the arm is to execute a command's twist.
+enum class MotionKind {
+  // Cartesian velocity control: the controller servoes the twist itself.
+  velocity,
+  // The twist of a move to a pose that the arm's own position controller would make
+  // (a real arm's move-to-pose, as the paper's open loop makes to its pre-grasp pose).
+  // The twin's kinematic-error model (paper Sec. VI-D) distorts only velocity control.
+  pose_move,
+};
+
 struct ControlCommand {
   Twist v_base_tool;
+  MotionKind motion = MotionKind::velocity;
   GripperCommandKind gripper = GripperCommandKind::none;
   double gripper_value = 0.0;          // m/s for velocity, m for width
   double gripper_force_limit_n = 0.0;  // for width commands

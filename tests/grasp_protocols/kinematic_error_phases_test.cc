@@ -1,0 +1,92 @@
+// The kinematic-error model (paper Sec. VI-D) acts on Cartesian velocity control only:
+// the open loop reaches its pre-grasp pose by a position move, free of error, and is
+// distorted only during its 170 mm descent, so its tool lands 170 mm x c off the
+// grasp. Run through real plugins (kinematic arm and gripper, recorded depth, the
+// nearest-surface detector, the open-loop controller) and the real ControlLoop.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include "ggtwin/control_loop.h"
+#include "ggtwin/npy.h"
+#include "ggtwin/plugin_registry.h"
+#include "ggtwin/rig.h"
+#include "ggtwin/scenario.h"
+
+namespace ggtwin {
+namespace {
+
+struct Landing {
+  Eigen::Vector3d at_descent_start_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d at_close_m = Eigen::Vector3d::Zero();
+};
+
+// A table 0.5 m below the camera with a 60 x 20 px box 50 mm proud of it, right below
+// the camera: the grasp is at (0, 0, 0.10) in the base frame, the pre-grasp pose 0.17 m
+// above the grasp pose (tool 0.05 m), the tool starting at 0.55 m.
+Landing run_open_loop(const Eigen::Matrix3d& I_plus_C) {
+  const std::filesystem::path dir = std::filesystem::path(GGTWIN_TEST_BINARY_DIR) / "tests" /
+                                    "scratch" / "kinematic_error_phases";
+  std::filesystem::create_directories(dir / "frames");
+  const int w = 160, h = 120;
+  std::vector<float> depth(static_cast<std::size_t>(w * h), 0.5f);
+  for (int r = 50; r < 70; ++r)
+    for (int c = 50; c < 110; ++c) depth[static_cast<std::size_t>(r * w + c)] = 0.45f;
+  write_npy(dir / "frames" / "000.npy", {h, w}, depth.data());
+  const Scenario sc = parse_scenario(R"(protocol: {kind: smoke}
+world: {plugin: kinematic_world, step_s: 0.002}
+camera: {plugin: file_camera, folder: frames, fx: 200, fy: 200, cx: 79.5, cy: 59.5}
+arm: {plugin: kinematic_arm, start_xyz_m: [0, 0, 0.55], camera_xyz_m: [0, 0, 0], camera_rpy_rad: [0, 0, 0]}
+gripper: {plugin: kinematic_gripper}
+detector: nearest_surface_detector
+controller: open_loop
+)",
+                                     dir / "s.yaml");
+  static const PluginRegistry registry = PluginRegistry::discover();
+  Rig rig(sc, registry, 1);
+  rig.controller().begin_attempt(1);
+  ControlLoop loop(rig, 100.0);
+  loop.set_linear_velocity_error(I_plus_C);
+  Landing out;
+  std::optional<Eigen::Vector3d> descent_start, close;
+  for (int i = 0; i < 3000 && !close; ++i) {
+    const CycleReport r = loop.cycle();
+    const Eigen::Vector3d p = rig.arm().T_base_tool().translation();
+    if (!descent_start && r.command.phase == "descend") descent_start = p;
+    if (!close && r.command.phase == "close") close = p;
+  }
+  EXPECT_TRUE(descent_start && close) << "the open loop never reached its close phase";
+  if (descent_start) out.at_descent_start_m = *descent_start;
+  if (close) out.at_close_m = *close;
+  return out;
+}
+
+TEST(KinematicErrorPhases, WithoutErrorTheOpenLoopLandsOnTheGrasp) {
+  const Landing l = run_open_loop(Eigen::Matrix3d::Identity());
+  EXPECT_NEAR(l.at_close_m.x(), 0.0, 0.004);
+  EXPECT_NEAR(l.at_close_m.y(), 0.0, 0.004);
+  EXPECT_NEAR(l.at_close_m.z(), 0.05, 0.004);
+}
+
+TEST(KinematicErrorPhases, TheMoveToThePreGraspPoseIsFreeOfErrorAndTheDescentCarriesIt) {
+  // v_c = v (I + C), v a row vector: c_zx and c_zy leak the descent's z velocity into x
+  // and y, c_xz would leak x into z. The move from 0.55 m to the pre-grasp pose (0.33 m
+  // down) would drift 33 mm and 22 mm if it were under error.
+  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+  M(2, 0) = 0.10;
+  M(2, 1) = -0.06;
+  M(0, 2) = 0.3;
+  const Landing l = run_open_loop(M);
+  EXPECT_NEAR(l.at_descent_start_m.x(), 0.0, 0.004);
+  EXPECT_NEAR(l.at_descent_start_m.y(), 0.0, 0.004);
+  EXPECT_NEAR(l.at_descent_start_m.z(), 0.22, 0.004);
+  // The descent's 170 mm of z, distorted: 17 mm along -x, 10 mm along +y.
+  EXPECT_NEAR(l.at_close_m.x(), -0.017, 0.003);
+  EXPECT_NEAR(l.at_close_m.y(), 0.0102, 0.003);
+  EXPECT_NEAR(l.at_close_m.z(), 0.05, 0.004);
+}
+
+}  // namespace
+}  // namespace ggtwin
