@@ -2,12 +2,14 @@
 // the Table II-style table, a Fig. 8-style plot of success against the kinematic
 // error sigma (open vs closed loop, 95 % intervals) as SVG, the failure outcomes, and
 // each failed attempt's depth frame with the chosen grasp drawn.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "commands.h"
 #include "ggtwin/atomic_file.h"
@@ -101,11 +103,19 @@ std::string table_html(const Json& s) {
   return h.str();
 }
 
-// Success rate against sigma, one polyline per controller, 95 % intervals as bars.
+// Success rate against sigma, one polyline per controller and object set (the paper's
+// Fig. 8), 95 % intervals as bars, and the paper's figures at sigma = 0.15 as rings.
 std::string sigma_plot_svg(const Json& s) {
-  const int W = 520, H = 340, L = 60, R = 140, T = 20, B = 50;
+  std::vector<std::pair<std::string, Json>> curves;  // label, sigma -> tally
+  if (s.contains("per_set_controller_sigma") && s["per_set_controller_sigma"].size() > 1) {
+    for (const auto& [set, m] : s["per_set_controller_sigma"].items())
+      for (const auto& [c, by_sigma] : m.items()) curves.emplace_back(c + " " + set, by_sigma);
+  } else {
+    for (const auto& [c, m] : s["per_controller_sigma"].items()) curves.emplace_back(c, m);
+  }
+  const int W = 600, H = 340, L = 60, R = 220, T = 20, B = 50;
   double max_sigma = 0.0;
-  for (const auto& [c, m] : s["per_controller_sigma"].items())
+  for (const auto& [label, m] : curves)
     for (const auto& [k, t] : m.items()) max_sigma = std::max(max_sigma, std::stod(k));
   if (max_sigma <= 0.0) max_sigma = 0.15;
   auto X = [&](double sigma) { return L + (W - L - R) * sigma / max_sigma; };
@@ -133,10 +143,10 @@ std::string sigma_plot_svg(const Json& s) {
     << ")' text-anchor='middle'>grasp success (%)</text>\n"
     << "<rect x='" << L << "' y='" << T << "' width='" << W - L - R << "' height='" << H - T - B
     << "' fill='none' stroke='#333'/>\n";
-  const char* colours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
+  const char* colours[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
   int ci = 0;
-  for (const auto& [c, m] : s["per_controller_sigma"].items()) {
-    const char* col = colours[ci % 4];
+  for (const auto& [label, m] : curves) {
+    const char* col = colours[ci % 6];
     std::vector<std::pair<double, Json>> pts;
     for (const auto& [k, t] : m.items()) pts.emplace_back(std::stod(k), t);
     std::sort(pts.begin(), pts.end(),
@@ -153,8 +163,18 @@ std::string sigma_plot_svg(const Json& s) {
     }
     o << "<line x1='" << W - R + 12 << "' x2='" << W - R + 32 << "' y1='" << T + 14 + 18 * ci
       << "' y2='" << T + 14 + 18 * ci << "' stroke='" << col << "' stroke-width='2'/><text x='"
-      << W - R + 38 << "' y='" << T + 18 + 18 * ci << "'>" << html_escape(c) << "</text>\n";
+      << W - R + 38 << "' y='" << T + 18 + 18 * ci << "'>" << html_escape(label) << "</text>\n";
     ++ci;
+  }
+  if (max_sigma >= 0.15 - 1e-9) {
+    // Sec. VI-D at sigma = 0.15: open loop 38 % (worst case), closed loop 68 % on the
+    // adversarial set and 73 % on the household set.
+    for (const double rate : {0.38, 0.68, 0.73})
+      o << "<circle cx='" << X(0.15) << "' cy='" << Y(rate)
+        << "' r='7' fill='none' stroke='#333' stroke-width='1.5'/>\n";
+    o << "<circle cx='" << W - R + 22 << "' cy='" << T + 10 + 18 * ci
+      << "' r='6' fill='none' stroke='#333' stroke-width='1.5'/><text x='" << W - R + 38 << "' y='"
+      << T + 14 + 18 * ci << "'>paper, &#963; = 0.15</text>\n";
   }
   o << "</svg>\n";
   return o.str();

@@ -238,6 +238,13 @@ TEST(GraspRuns, ReportWritesAPageWithTableAndPlot) {
   EXPECT_NE(html.find("<table"), std::string::npos);
   EXPECT_NE(html.find("success_vs_sigma.svg"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(out / "report" / "success_vs_sigma.svg"));
+  // Each attempt names its object set; the plot marks the paper's figures at 0.15.
+  for (const auto& t : read_trials(out)) EXPECT_EQ(t["object_set"], "blocks") << t;
+  std::ifstream svg_in(out / "report" / "success_vs_sigma.svg");
+  std::stringstream svg;
+  svg << svg_in.rdbuf();
+  EXPECT_NE(svg.str().find("open_loop"), std::string::npos);
+  EXPECT_NE(svg.str().find("paper, &#963; = 0.15"), std::string::npos);
   const auto missing = run_ggtwin("report " + (out / "nothing").string());
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
 }

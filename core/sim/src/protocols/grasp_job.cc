@@ -1,5 +1,6 @@
 #include "grasp_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -479,6 +480,14 @@ std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
                  {"sigma", job.sigma},
                  {"attempt", cfg.clutter() ? static_cast<std::int64_t>(i) : job.trial},
                  {"seed", job.attempt_seed}};
+    // The set of the job's objects ("a+b" where a clutter pile mixes sets).
+    std::vector<std::string> sets;
+    for (std::size_t o : job.objects)
+      if (std::find(sets.begin(), sets.end(), cfg.object_set_of[o]) == sets.end())
+        sets.push_back(cfg.object_set_of[o]);
+    std::string set;
+    for (const std::string& s : sets) set += (set.empty() ? "" : "+") + s;
+    head["object_set"] = set;
     if (cfg.clutter()) {
       head["run"] = job.trial;
       if (i + 1 == records.size()) head["run_end"] = stop_reason;

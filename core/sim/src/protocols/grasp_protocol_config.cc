@@ -59,17 +59,20 @@ GraspProtocolConfig read_grasp_protocol_config(GraspProtocolKind kind, const Par
   if (c.object_sets.empty()) p.fail("object_sets", "name the object sets (e.g. [household])");
   const std::filesystem::path dir = p.get_path("objects_dir", default_objects_dir());
   std::vector<ObjectSpec> all;
+  std::vector<std::string> all_sets;
   for (const auto& set : c.object_sets) {
     const auto file = dir / (set + ".yaml");
     if (!std::filesystem::exists(file))
       p.fail("object_sets", "no object set '" + set + "' (" + file.string() + ")");
     const ObjectManifest m = load_object_manifest(file);
     all.insert(all.end(), m.objects.begin(), m.objects.end());
+    all_sets.insert(all_sets.end(), m.objects.size(), set);
   }
   std::vector<std::string> wanted = names_of(p, "objects");
   if (!options.objects.empty()) wanted = options.objects;
   if (wanted.empty()) {
     c.objects = all;
+    c.object_set_of = all_sets;
   } else {
     for (const auto& name : wanted) {
       auto it =
@@ -81,6 +84,7 @@ GraspProtocolConfig read_grasp_protocol_config(GraspProtocolKind kind, const Par
                          scenario.file.string() + " (known: " + known + ")");
       }
       c.objects.push_back(*it);
+      c.object_set_of.push_back(all_sets[static_cast<std::size_t>(it - all.begin())]);
     }
   }
   if (c.objects.empty()) p.fail("object_sets", "the object sets hold no objects");

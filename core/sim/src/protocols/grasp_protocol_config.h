@@ -23,7 +23,8 @@ struct ControllerVariant {
 
 struct GraspProtocolConfig {
   GraspProtocolKind kind = GraspProtocolKind::static_objects;
-  std::vector<ObjectSpec> objects;  // the set, after --objects
+  std::vector<ObjectSpec> objects;         // the set, after --objects
+  std::vector<std::string> object_set_of;  // each object's set, parallel to objects
   std::vector<std::string> object_sets;
   std::int64_t trials = 10;  // per object, sigma and controller; runs for clutter
   std::vector<ControllerVariant> controllers;

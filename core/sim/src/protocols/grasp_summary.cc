@@ -52,6 +52,8 @@ Json summarize_trials(const std::vector<Json>& records, const SummaryInputs& in)
   Tally all;
   std::map<std::string, Tally> per_object, per_sigma, per_controller;
   std::map<std::string, std::map<std::string, Tally>> per_controller_sigma, per_controller_object;
+  // Object set, controller, sigma: the curves of the paper's Fig. 8.
+  std::map<std::string, std::map<std::string, std::map<std::string, Tally>>> per_set_ctrl_sigma;
   std::map<std::string, std::int64_t> outcomes, hint_kinds;
   double sim_time_s = 0.0, attempt_wall_s = 0.0, detect_ms = 0.0;
   std::int64_t frames = 0, detections = 0;
@@ -67,6 +69,8 @@ Json summarize_trials(const std::vector<Json>& records, const SummaryInputs& in)
     per_controller[ctrl].add(ok);
     per_controller_sigma[ctrl][sigma].add(ok);
     per_controller_object[ctrl][object].add(ok);
+    if (r.contains("object_set"))
+      per_set_ctrl_sigma[r["object_set"].get<std::string>()][ctrl][sigma].add(ok);
     if (!ok) {
       ++outcomes[r.value("outcome", "?")];
       // Each kind once per attempt: attempts with it, not hints.
@@ -106,6 +110,9 @@ Json summarize_trials(const std::vector<Json>& records, const SummaryInputs& in)
     for (const auto& [k, t] : m) s["per_controller_sigma"][c][k] = t.json();
   for (const auto& [c, m] : per_controller_object)
     for (const auto& [k, t] : m) s["per_controller_object"][c][k] = t.json();
+  for (const auto& [set, m] : per_set_ctrl_sigma)
+    for (const auto& [c, by_sigma] : m)
+      for (const auto& [k, t] : by_sigma) s["per_set_controller_sigma"][set][c][k] = t.json();
   s["failure_outcomes"] = Json::object();
   for (const auto& [k, n] : outcomes) s["failure_outcomes"][k] = n;
   s["failure_hints"] = Json::object();
