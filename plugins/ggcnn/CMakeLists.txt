@@ -29,7 +29,8 @@ ggtwin_add_plugin(ggcnn SOURCES detector/ggcnn_detector.cc LIBRARIES ggcnn_net)
 target_compile_definitions(ggtwin_plugin_ggcnn PRIVATE
   GGTWIN_SOURCE_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
   GGTWIN_INSTALL_MODEL_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/ggtwin/models")
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ggtwin/models FILES_MATCHING PATTERN "*.ggcnn")
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ggtwin/models FILES_MATCHING PATTERN "*.ggcnn"
+        PATTERN "*.LICENSE")
 
 # Training (libtorch, CPU): optional, so the detector builds without libtorch-dev.
 find_package(Torch QUIET)

@@ -112,5 +112,20 @@ TEST(MaskEvalCli, OfficialWeightsOnTheRealFrames) {
   EXPECT_GE(j["hits_top_k"].get<int>(), j["hits"].get<int>());
 }
 
+// The Cornell weights fine-tuned on the twin's randomised scenes (models/README.md):
+// measured 21 of 25 best grasps on the object, 11 of the bin's 15.
+TEST(MaskEvalCli, FineTunedModelOnTheRealFrames) {
+  const auto model = std::filesystem::path(GGTWIN_TEST_SOURCE_DIR) / ".." / "plugins" / "ggcnn" /
+                     "models" / "ggcnn_cornell_twin_ft.ggcnn";
+  const auto frames = find_shared_data("real_depth");
+  if (!frames) GTEST_SKIP() << "real_depth not in the shared data";
+  const ProcessResult r = run_ggtwin("eval --model " + model.string() +
+                                     " --dataset masks:" + frames->string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(j["hits"].get<int>(), 21, 1) << r.output;
+  EXPECT_GE(j["groups"]["bin"]["hits"].get<int>(), 10) << r.output;
+}
+
 }  // namespace
 }  // namespace ggtwin::test
