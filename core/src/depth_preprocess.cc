@@ -4,10 +4,19 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
+#include <string>
 
 #include "ggtwin/error.h"
 
 namespace ggtwin {
+namespace {
+
+// The network sees a 300 px square; a crop under 32 px would be stretched more than
+// ninefold, finer than any finger, and a grasp read from it would be an artefact of
+// the resize. Images that small (a mis-sized or truncated file) are refused.
+constexpr int kMinCropSide_px = 32;
+
+}  // namespace
 
 CropWindow centred_crop(const DepthImage& image, int crop_px, int output_size) {
   if (image.empty()) throw InputError("depth image is empty");
@@ -19,6 +28,10 @@ CropWindow crop_around(const DepthImage& image, double centre_v, double centre_u
                        int output_size) {
   if (image.empty()) throw InputError("depth image is empty");
   const int short_side = std::min(image.width, image.height);
+  if (short_side < kMinCropSide_px)
+    throw InputError("depth image is " + std::to_string(image.width) + "x" +
+                     std::to_string(image.height) + " px: too small for the detector (needs at " +
+                     "least " + std::to_string(kMinCropSide_px) + " px on its short side)");
   CropWindow w;
   w.size = (crop_px <= 0 || crop_px > short_side) ? short_side : crop_px;
   w.output_size = output_size;

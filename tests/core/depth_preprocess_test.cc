@@ -65,6 +65,9 @@ TEST(DepthPreprocess, AllInvalidOrEmptyIsAnInputError) {
   EXPECT_THROW(prepare_depth(plane(640, 480, 0.0f), centred_crop(plane(640, 480, 1.0f), 400)),
                InputError);
   EXPECT_THROW(centred_crop(DepthImage(), 400), InputError);
+  EXPECT_THROW(centred_crop(plane(3, 3, 0.5f), 400), InputError);
+  EXPECT_THROW(centred_crop(plane(640, 31, 0.5f), 400), InputError);
+  EXPECT_EQ(centred_crop(plane(32, 32, 0.5f), 400).size, 32);
 }
 
 }  // namespace

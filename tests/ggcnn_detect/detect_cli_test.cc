@@ -112,6 +112,8 @@ TEST(DetectCli, BadInputExitsTwoWithOneLine) {
   write_npy(dir / "zero.npy", {480, 640}, zero.data());
   std::vector<float> rgb(20 * 20 * 3, 0.5f);
   write_npy(dir / "rgb.npy", {20, 20, 3}, rgb.data());
+  std::vector<float> tiny(3 * 3, 0.5f);
+  write_npy(dir / "tiny.npy", {3, 3}, tiny.data());
   std::ofstream(dir / "junk.pt") << "definitely not weights";
   const std::string scene = write_scene(dir).string();
 
@@ -120,6 +122,7 @@ TEST(DetectCli, BadInputExitsTwoWithOneLine) {
   expect_bad_input("--depth " + (dir / "zero.npy").string(), "no valid pixel");
   expect_bad_input("--depth " + (dir / "rgb.npy").string(), "HxW or HxWx1");
   expect_bad_input("--depth " + (dir / "missing.tiff").string(), "not found");
+  expect_bad_input("--depth " + (dir / "tiny.npy").string(), "too small");
   expect_bad_input(
       "--depth " + scene + " --arch ggcnn2 --model " + find_shared_data(kGgcnnWeights)->string(),
       "ggcnn");
