@@ -144,5 +144,23 @@ TEST(GraspCentring, DoesNothingWithoutDepthAtTheCentre) {
   EXPECT_FALSE(c.moved);
 }
 
+// A scale from a depth of ~0 (inpainting over a view lost below the camera's minimum
+// range) puts the pad-edge walks' starts ~1e28 px off the grid: they end at once, and
+// the centre line's walk at the grid's edge, instead of circling one pixel forever.
+TEST(GraspCentring, EndsOnAnAbsurdScale) {
+  ImageGrasp g;
+  g.u_px = 150;
+  g.v_px = 150;
+  g.angle_rad = M_PI / 4;  // both pad-edge starts far off the grid, in u and in v
+  WorldGrasp w;
+  w.angle_rad = M_PI / 4;
+  const SurfaceLookup plate = [](int col, int row) -> std::optional<Eigen::Vector3d> {
+    if (col < 0 || row < 0 || col >= kGrid || row >= kGrid) return std::nullopt;
+    return Eigen::Vector3d(0.001 * col, 0.001 * row, 0.05);
+  };
+  const CentredGrasp c = centre_grasp_on_depth(g, w, plate, 1e30, CentringOptions{});
+  EXPECT_TRUE(std::isfinite(c.extent_m));
+}
+
 }  // namespace
 }  // namespace ggtwin

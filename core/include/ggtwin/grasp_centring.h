@@ -48,8 +48,12 @@ void walk_surface(const SurfaceLookup& surface, const Eigen::Vector2d& start_px,
                   const Eigen::Vector2d& dir_px, double first_s, double max_px, double floor_z_m,
                   const Eigen::Vector3d& origin, const Eigen::Vector3d& axis, Visit&& visit) {
   for (double s = first_s; s <= max_px; s += 1.0) {
-    const int iu = static_cast<int>(std::lround(start_px.x() + s * dir_px.x()));
-    const int iv = static_cast<int>(std::lround(start_px.y() + s * dir_px.y()));
+    const double u = start_px.x() + s * dir_px.x(), v = start_px.y() + s * dir_px.y();
+    // Far off any grid (a start scaled by an absurd px_per_m): the walk has left the
+    // image, and lround could not even hold the pixel.
+    if (!(std::abs(u) < 1e6 && std::abs(v) < 1e6)) return;
+    const int iu = static_cast<int>(std::lround(u));
+    const int iv = static_cast<int>(std::lround(v));
     const std::optional<Eigen::Vector3d> p = surface(iu, iv);
     if (!p || !(p->z() > floor_z_m)) return;
     visit(WalkSample{iu, iv, *p, (*p - origin).dot(axis)});

@@ -55,6 +55,9 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// The nearest depth the geometric steps trust at a grasp's pixel.
+constexpr double kMinGeometryDepth_m = 0.01;
+
 std::filesystem::path default_weights(ggcnn::Architecture a) {
   // GG-CNN: the model the project trained itself in the twin and ships (README: "The
   // shipped model"), from the source tree in a build, else the install prefix; the
@@ -215,7 +218,9 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
           ggtwin::image_to_world(gi, depth_m, frame.intrinsics, frame.T_base_camera);
       double used_depth_m = depth_m;
       ggtwin::GraspCheck check;
-      if (geometry) {
+      // Closer than any depth camera measures (inpainting over a view lost below the
+      // camera's minimum range can leave ~0 here): no scale to walk the surface with.
+      if (geometry && depth_m >= kMinGeometryDepth_m) {
         check.verdict = ggtwin::GraspVerdict::fits;
         const double px_per_m = frame.intrinsics.fx / window.scale() / depth_m;
         ggtwin::ImageGrasp grid = g;  // network pixels
