@@ -6,34 +6,18 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.h"
-#include "ggtwin/npy.h"
+#include "kinematic_box_scene.h"
 
 namespace ggtwin {
 namespace {
 
-// A 0.5 m deep table with a 60 x 20 px box 0.05 m proud of it, long along u.
-void write_box_scene(const std::filesystem::path& file) {
-  const int w = 160, h = 120;
-  std::vector<float> depth(static_cast<std::size_t>(w * h), 0.5f);
-  for (int r = 50; r < 70; ++r)
-    for (int c = 50; c < 110; ++c) depth[static_cast<std::size_t>(r * w + c)] = 0.45f;
-  write_npy(file, {h, w}, depth.data());
-}
-
 TEST(SmokeRun, OpenLoopAttemptFinishesAndClosesAcrossTheBox) {
   const auto dir = test::scratch_dir("smoke_run");
   std::filesystem::create_directories(dir / "frames");
-  write_box_scene(dir / "frames" / "000.npy");
-  std::ofstream(dir / "s.yaml") << R"(name: smoke_test
-seed: 5
-protocol: {kind: smoke, max_cycles: 3000}
-world: {plugin: kinematic_world, step_s: 0.002}
-camera: {plugin: file_camera, folder: frames, fx: 200, fy: 200, cx: 79.5, cy: 59.5}
-arm: {plugin: kinematic_arm, start_xyz_m: [0, 0, 0.55], camera_xyz_m: [0, 0, 0], camera_rpy_rad: [0, 0, 0]}
-gripper: {plugin: kinematic_gripper}
-detector: nearest_surface_detector
-controller: open_loop
-)";
+  test::write_box_scene(dir / "frames" / "000.npy");
+  std::ofstream(dir / "s.yaml")
+      << "name: smoke_test\nseed: 5\nprotocol: {kind: smoke, max_cycles: 3000}\n"
+      << test::kKinematicBoxRoles;
   const auto r =
       test::run_ggtwin("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -58,7 +42,7 @@ controller: open_loop
 TEST(SmokeRun, SameSeedGivesTheSameSummary) {
   const auto dir = test::scratch_dir("smoke_repeat");
   std::filesystem::create_directories(dir / "frames");
-  write_box_scene(dir / "frames" / "000.npy");
+  test::write_box_scene(dir / "frames" / "000.npy");
   std::ofstream(dir / "s.yaml") << R"(protocol: {kind: smoke, max_cycles: 400}
 world: kinematic_world
 camera: {plugin: file_camera, folder: frames, fx: 200, fy: 200, cx: 79.5, cy: 59.5}

@@ -8,12 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <string>
 
 #include "ggtwin/control_loop.h"
-#include "ggtwin/npy.h"
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/rig.h"
 #include "ggtwin/scenario.h"
+#include "kinematic_box_scene.h"
 
 namespace ggtwin {
 namespace {
@@ -30,20 +31,9 @@ Landing run_open_loop(const Eigen::Matrix3d& I_plus_C) {
   const std::filesystem::path dir = std::filesystem::path(GGTWIN_TEST_BINARY_DIR) / "tests" /
                                     "scratch" / "kinematic_error_phases";
   std::filesystem::create_directories(dir / "frames");
-  const int w = 160, h = 120;
-  std::vector<float> depth(static_cast<std::size_t>(w * h), 0.5f);
-  for (int r = 50; r < 70; ++r)
-    for (int c = 50; c < 110; ++c) depth[static_cast<std::size_t>(r * w + c)] = 0.45f;
-  write_npy(dir / "frames" / "000.npy", {h, w}, depth.data());
-  const Scenario sc = parse_scenario(R"(protocol: {kind: smoke}
-world: {plugin: kinematic_world, step_s: 0.002}
-camera: {plugin: file_camera, folder: frames, fx: 200, fy: 200, cx: 79.5, cy: 59.5}
-arm: {plugin: kinematic_arm, start_xyz_m: [0, 0, 0.55], camera_xyz_m: [0, 0, 0], camera_rpy_rad: [0, 0, 0]}
-gripper: {plugin: kinematic_gripper}
-detector: nearest_surface_detector
-controller: open_loop
-)",
-                                     dir / "s.yaml");
+  test::write_box_scene(dir / "frames" / "000.npy");
+  const Scenario sc = parse_scenario(
+      std::string("protocol: {kind: smoke}\n") + test::kKinematicBoxRoles, dir / "s.yaml");
   static const PluginRegistry registry = PluginRegistry::discover();
   Rig rig(sc, registry, 1);
   rig.controller().begin_attempt(1);

@@ -469,6 +469,13 @@ std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
     return_to_start(rig, *world, T_start, 1.0 / cfg.control_rate_hz);
   }
   const double total_s = seconds_since(wall0);
+  // The set of the job's objects ("a+b" where a clutter pile mixes sets).
+  std::vector<std::string> sets;
+  for (std::size_t o : job.objects)
+    if (std::find(sets.begin(), sets.end(), cfg.object_set_of[o]) == sets.end())
+      sets.push_back(cfg.object_set_of[o]);
+  std::string object_set;
+  for (const std::string& s : sets) object_set += (object_set.empty() ? "" : "+") + s;
   for (std::size_t i = 0; i < records.size(); ++i) {
     Json& r = records[i];
     Json head = {{"job", job.index},
@@ -480,14 +487,7 @@ std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
                  {"sigma", job.sigma},
                  {"attempt", cfg.clutter() ? static_cast<std::int64_t>(i) : job.trial},
                  {"seed", job.attempt_seed}};
-    // The set of the job's objects ("a+b" where a clutter pile mixes sets).
-    std::vector<std::string> sets;
-    for (std::size_t o : job.objects)
-      if (std::find(sets.begin(), sets.end(), cfg.object_set_of[o]) == sets.end())
-        sets.push_back(cfg.object_set_of[o]);
-    std::string set;
-    for (const std::string& s : sets) set += (set.empty() ? "" : "+") + s;
-    head["object_set"] = set;
+    head["object_set"] = object_set;
     if (cfg.clutter()) {
       head["run"] = job.trial;
       if (i + 1 == records.size()) head["run_end"] = stop_reason;
