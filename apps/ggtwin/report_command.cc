@@ -1,7 +1,8 @@
 // `ggtwin report DIR`: an HTML page of a grasp experiment's results (DIR/trials.jsonl):
 // the Table II-style table, a Fig. 8-style plot of success against the kinematic
 // error sigma (open vs closed loop, 95 % intervals) as SVG, the failure outcomes, and
-// each failed attempt's depth frame with the chosen grasp drawn.
+// each failed attempt's depth frame with the chosen grasp drawn. For a suite's folder
+// (DIR/suite.json): a page per member and one page over them (suite_report.h).
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -18,34 +19,13 @@
 #include "ggtwin/npy.h"
 #include "ggtwin/sim/grasp_summary.h"
 #include "grasp_overlay.h"
+#include "html_text.h"
+#include "suite_report.h"
 
 namespace ggtwin::cli {
 namespace {
 
 using Json = nlohmann::json;
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::vector<Json> read_trials(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -182,6 +162,7 @@ std::string sigma_plot_svg(const Json& s) {
 
 int run_report(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir.string() + ": not a folder");
+  if (std::filesystem::exists(dir / "suite.json")) return write_suite_report(dir, run_report);
   const std::vector<Json> trials = read_trials(dir / "trials.jsonl");
   sim::SummaryInputs in;
   in.scenario = trials.front().value("scenario", "");
@@ -277,7 +258,8 @@ int run_report(const std::filesystem::path& dir) {
 void add_report_command(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("report", "HTML page of a grasp experiment's results");
   auto dir = std::make_shared<std::string>();
-  cmd->add_option("dir", *dir, "The --out folder of a `ggtwin run`")->required();
+  cmd->add_option("dir", *dir, "The --out folder of a `ggtwin run` (a scenario or a suite)")
+      ->required();
   cmd->callback([&run, dir] { run = [dir] { return run_report(*dir); }; });
 }
 

@@ -1,5 +1,6 @@
 // `ggtwin run SCENARIO.yaml [--out DIR] [--seed S] [--trials N] [--threads T]
-// [--objects LIST]`: validates and runs a scenario.
+// [--objects LIST]`: validates and runs a scenario, or each member of a suite file
+// (a YAML map with `suite:`, e.g. apps/scenarios/paper.yaml) into DIR/<member>/.
 #include <iostream>
 
 #include "commands.h"
@@ -7,6 +8,7 @@
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/protocol.h"
 #include "ggtwin/scenario.h"
+#include "ggtwin/scenario_suite.h"
 
 namespace ggtwin::cli {
 
@@ -39,7 +41,7 @@ std::vector<std::string> split_names(const std::string& list) {
 void add_run_command(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("run", "Validate and run a scenario file");
   auto args = std::make_shared<RunArgs>();
-  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  cmd->add_option("scenario", args->scenario, "Scenario or suite YAML file")->required();
   cmd->add_option("--out", args->out, "Folder for results (summary.json, ...)");
   cmd->add_option("--seed", args->seed, "Override the scenario's seed");
   cmd->add_option("--trials", args->trials,
@@ -49,9 +51,6 @@ void add_run_command(CLI::App& app, Runner& run) {
   cmd->add_option("--objects", args->objects, "Comma-separated object names to keep");
   cmd->callback([&run, args] {
     run = [args] {
-      const Scenario scenario = load_scenario(args->scenario);
-      const PluginRegistry registry = PluginRegistry::discover();
-      check_plugins_available(scenario, registry);
       RunOptions options;
       options.out_dir = args->out;
       options.seed = args->seed;
@@ -59,6 +58,13 @@ void add_run_command(CLI::App& app, Runner& run) {
       options.trials = args->trials;
       options.threads = args->threads;
       options.objects = split_names(args->objects);
+      if (is_suite_file(args->scenario)) {
+        const Suite suite = load_suite(args->scenario);
+        return run_suite(suite, PluginRegistry::discover(), options, std::cout);
+      }
+      const Scenario scenario = load_scenario(args->scenario);
+      const PluginRegistry registry = PluginRegistry::discover();
+      check_plugins_available(scenario, registry);
       return run_scenario(scenario, registry, options, std::cout);
     };
   });
