@@ -128,10 +128,9 @@ class OpenLoopController final : public ggtwin::Controller {
         break;
       }
       case Phase::descend:
-        cmd = servo(obs, goal_);
+        cmd = descend(obs);
         open_to_target(cmd, obs);
-        if ((goal_ - p).norm() < tolerance_m_ ||
-            ggtwin::contact_stops_descent(obs, stop_force_n_)) {
+        if (p.z() - goal_.z() < tolerance_m_ || ggtwin::contact_stops_descent(obs, stop_force_n_)) {
           phase_ = Phase::close;
           close_started_s_ = obs.time_s;
         }
@@ -195,6 +194,15 @@ class OpenLoopController final : public ggtwin::Controller {
     const double n = v.norm();
     if (n > max_linear_mps_) v *= max_linear_mps_ / n;
     cmd.v_base_tool.linear_mps = v;
+    return cmd;
+  }
+
+  // Straight down from the pre-grasp pose (paper Sec. V-E1): only z is commanded, so
+  // nothing steers x, y or yaw back once the descent has begun.
+  [[nodiscard]] ggtwin::ControlCommand descend(const ggtwin::Observation& obs) const {
+    ggtwin::ControlCommand cmd;
+    const double vz = gain_ * (goal_.z() - obs.T_base_tool.translation().z());
+    cmd.v_base_tool.linear_mps.z() = std::clamp(vz, -max_linear_mps_, max_linear_mps_);
     return cmd;
   }
 

@@ -1,8 +1,9 @@
 // The kinematic-error model (paper Sec. VI-D) acts on Cartesian velocity control only:
 // the open loop reaches its pre-grasp pose by a position move, free of error, and is
-// distorted only during its 170 mm descent, so its tool lands 170 mm x c off the
-// grasp. Run through real plugins (kinematic arm and gripper, recorded depth, the
-// nearest-surface detector, the open-loop controller) and the real ControlLoop.
+// distorted only during its 170 mm descent straight down, so its tool lands 170 mm x c
+// off the grasp; the arm's measured pose, not the commanded one, tells it where it is. Run through
+// real plugins (kinematic arm and gripper, recorded depth, the nearest-surface detector, the
+// open-loop controller) and the real ControlLoop.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -76,6 +77,17 @@ TEST(KinematicErrorPhases, TheMoveToThePreGraspPoseIsFreeOfErrorAndTheDescentCar
   EXPECT_NEAR(l.at_close_m.x(), -0.017, 0.003);
   EXPECT_NEAR(l.at_close_m.y(), 0.0102, 0.003);
   EXPECT_NEAR(l.at_close_m.z(), 0.05, 0.004);
+}
+
+TEST(KinematicErrorPhases, TheDescentEndsAtTheGraspHeightTheArmMeasures) {
+  // A z velocity 20 % too fast: a controller integrating its own commands would believe
+  // itself 34 mm higher than it is at the end of the descent; the arm's measured pose
+  // stops it at the grasp height.
+  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+  M(2, 2) = 1.2;
+  const Landing l = run_open_loop(M);
+  EXPECT_NEAR(l.at_close_m.z(), 0.05, 0.004);
+  EXPECT_NEAR(l.at_close_m.x(), 0.0, 0.004);
 }
 
 }  // namespace

@@ -30,15 +30,11 @@ class ControlLoop {
   // linear velocity (v a row vector) of velocity-controlled commands, C drawn once per
   // attempt; a `pose_move` command is the arm's own position control and goes
   // undistorted (the paper's open loop is under error only for its descent from the
-  // pre-grasp pose). Identity: none. As with
-  // a wrong kinematic model, the robot's own idea of where its tool and camera are
-  // follows the commanded v, not v_c: the controller's tool pose and the frames'
-  // camera pose carry the accumulated difference, so only what the camera sees
-  // relative to itself can correct it.
-  void set_linear_velocity_error(const Eigen::Matrix3d& I_plus_C) {
-    I_plus_C_ = I_plus_C;
-    believed_minus_real_m_.setZero();
-  }
+  // pre-grasp pose). Identity: none. As in the paper's experiment, only the command is
+  // distorted: the tool pose the controller sees and the frames' camera pose are the
+  // arm's measured ones (the paper's controllers read the driver's tool pose), so a
+  // controller that servos on its tool pose towards a fixed target still converges.
+  void set_linear_velocity_error(const Eigen::Matrix3d& I_plus_C) { I_plus_C_ = I_plus_C; }
   // The scenario's safety limits, applied to every twist before it reaches the arm.
   [[nodiscard]] SafetyLimits& safety() { return safety_; }
 
@@ -50,7 +46,6 @@ class ControlLoop {
   SafetyLimits safety_;
   bool wants_frames_ = true;  // the controller's last word on frames
   Eigen::Matrix3d I_plus_C_ = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d believed_minus_real_m_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace ggtwin
