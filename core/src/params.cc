@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 #include "ggtwin/error.h"
@@ -97,6 +99,27 @@ void ParamNode::mark_used_recursive() const {
 }
 
 namespace {
+
+// A default as listings show it: the shortest text, of at most 10 significant digits,
+// that reads back as the same number (20, not 2e+01; pi shows as 3.141592654).
+std::string format_number(double v) {
+  std::string best;
+  char buf[32];
+  for (int digits = 1; digits <= 10; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v && (best.empty() || std::strlen(buf) < best.size()))
+      best = buf;
+  }
+  return best.empty() ? std::string(buf) : best;  // not exact in 10 digits: those 10
+}
+
+std::string format_vector(const Eigen::VectorXd& v) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i > 0 ? ", " : "") + format_number(v[i]);
+  return s + "]";
+}
+
+std::string vector_type(int size) { return "number[" + std::to_string(size) + "]"; }
 
 ParamNodePtr convert(const YAML::Node& y, const std::string& file, const std::string& path) {
   auto n = std::make_shared<ParamNode>();
@@ -204,6 +227,12 @@ Params Params::empty(const std::string& label) {
   return Params(n, {});
 }
 
+Params Params::describe_into(std::shared_ptr<ParamRecorder> recorder, const std::string& label) {
+  Params p = empty(label);
+  p.recorder_ = std::move(recorder);
+  return p;
+}
+
 Params Params::from_yaml(const std::string& yaml_text, const std::string& label,
                          std::filesystem::path base_dir) {
   return Params(parse_yaml_tree(yaml_text, label), std::move(base_dir));
@@ -223,26 +252,72 @@ ParamNodePtr Params::required(const std::string& key) const {
   return n;
 }
 
-std::string Params::get_string(const std::string& key) const { return required(key)->as_string(); }
-std::string Params::get_string(const std::string& key, const std::string& fallback) const {
-  return has(key) ? get_string(key) : fallback;
+void Params::note(const std::string& key, const std::string& type, const std::string& shown,
+                  const ParamDoc& doc) const {
+  if (!recorder_) return;
+  recorder_->record(ParamRecord{prefix_ + key, type,
+                                doc.shown_default != nullptr ? doc.shown_default : shown,
+                                param_unit(key), doc.meaning});
 }
-double Params::get_double(const std::string& key) const { return required(key)->as_double(); }
-double Params::get_double(const std::string& key, double fallback) const {
-  return has(key) ? get_double(key) : fallback;
+
+bool Params::placeholder(const std::string& key, const std::string& type,
+                         const ParamDoc& doc) const {
+  if (!recorder_) return false;
+  note(key, type, "required", doc);
+  return !has(key);
 }
-std::int64_t Params::get_int(const std::string& key) const { return required(key)->as_int(); }
-std::int64_t Params::get_int(const std::string& key, std::int64_t fallback) const {
-  return has(key) ? get_int(key) : fallback;
+
+std::string Params::get_string(const std::string& key, RequiredKey, const ParamDoc& doc) const {
+  if (placeholder(key, "string", doc)) return {};
+  return required(key)->as_string();
 }
-bool Params::get_bool(const std::string& key, bool fallback) const {
+std::string Params::get_string(const std::string& key, const std::string& fallback,
+                               const ParamDoc& doc) const {
+  if (recorder_) note(key, "string", fallback, doc);
+  return has(key) ? required(key)->as_string() : fallback;
+}
+std::optional<std::string> Params::get_string_opt(const std::string& key,
+                                                  const ParamDoc& doc) const {
+  if (recorder_) note(key, "string", "none", doc);
+  if (!has(key)) return std::nullopt;
+  return required(key)->as_string();
+}
+
+double Params::get_double(const std::string& key, RequiredKey, const ParamDoc& doc) const {
+  if (placeholder(key, "number", doc)) return 0.0;
+  return required(key)->as_double();
+}
+double Params::get_double(const std::string& key, double fallback, const ParamDoc& doc) const {
+  if (recorder_) note(key, "number", format_number(fallback), doc);
+  return has(key) ? required(key)->as_double() : fallback;
+}
+std::optional<double> Params::get_double_opt(const std::string& key, const ParamDoc& doc) const {
+  if (recorder_) note(key, "number", "none", doc);
+  if (!has(key)) return std::nullopt;
+  return required(key)->as_double();
+}
+
+std::int64_t Params::get_int(const std::string& key, RequiredKey, const ParamDoc& doc) const {
+  if (placeholder(key, "integer", doc)) return 0;
+  return required(key)->as_int();
+}
+std::int64_t Params::get_int(const std::string& key, std::int64_t fallback,
+                             const ParamDoc& doc) const {
+  if (recorder_) note(key, "integer", std::to_string(fallback), doc);
+  return has(key) ? required(key)->as_int() : fallback;
+}
+
+bool Params::get_bool(const std::string& key, bool fallback, const ParamDoc& doc) const {
+  if (recorder_) note(key, "bool", fallback ? "true" : "false", doc);
   return has(key) ? required(key)->as_bool() : fallback;
 }
-std::vector<double> Params::get_doubles(const std::string& key) const {
+
+std::vector<double> Params::get_doubles(const std::string& key, const ParamDoc& doc) const {
+  if (placeholder(key, "number list", doc)) return {};
   return required(key)->as_doubles();
 }
 
-Eigen::VectorXd Params::get_vector(const std::string& key, int size) const {
+Eigen::VectorXd Params::read_vector(const std::string& key, int size) const {
   auto n = required(key);
   const std::vector<double> v = n->as_doubles();
   if (static_cast<int>(v.size()) != size) {
@@ -251,12 +326,26 @@ Eigen::VectorXd Params::get_vector(const std::string& key, int size) const {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
 }
 
-std::optional<Eigen::VectorXd> Params::get_vector_opt(const std::string& key, int size) const {
-  if (!has(key)) return std::nullopt;
-  return get_vector(key, size);
+Eigen::VectorXd Params::get_vector(const std::string& key, int size, const ParamDoc& doc) const {
+  if (placeholder(key, vector_type(size), doc)) return Eigen::VectorXd::Zero(size);
+  return read_vector(key, size);
 }
 
-std::filesystem::path Params::get_path(const std::string& key) const {
+Eigen::VectorXd Params::get_vector(const std::string& key, const Eigen::VectorXd& fallback,
+                                   const ParamDoc& doc) const {
+  const int size = static_cast<int>(fallback.size());
+  if (recorder_) note(key, vector_type(size), format_vector(fallback), doc);
+  return has(key) ? read_vector(key, size) : fallback;
+}
+
+std::optional<Eigen::VectorXd> Params::get_vector_opt(const std::string& key, int size,
+                                                      const ParamDoc& doc) const {
+  if (recorder_) note(key, vector_type(size), "none", doc);
+  if (!has(key)) return std::nullopt;
+  return read_vector(key, size);
+}
+
+std::filesystem::path Params::resolve_path(const std::string& key) const {
   auto n = required(key);
   std::filesystem::path p;
   try {
@@ -270,21 +359,54 @@ std::filesystem::path Params::get_path(const std::string& key) const {
   return p;
 }
 
+std::filesystem::path Params::get_path(const std::string& key, RequiredKey,
+                                       const ParamDoc& doc) const {
+  if (placeholder(key, "path", doc)) return {};
+  return resolve_path(key);
+}
+
 std::filesystem::path Params::get_path(const std::string& key,
-                                       const std::filesystem::path& fallback) const {
-  return has(key) ? get_path(key) : fallback;
+                                       const std::filesystem::path& fallback,
+                                       const ParamDoc& doc) const {
+  if (recorder_) note(key, "path", fallback.string(), doc);
+  return has(key) ? resolve_path(key) : fallback;
+}
+
+std::optional<std::filesystem::path> Params::get_path_opt(const std::string& key,
+                                                          const ParamDoc& doc) const {
+  if (recorder_) note(key, "path", "none", doc);
+  if (!has(key)) return std::nullopt;
+  return resolve_path(key);
+}
+
+std::vector<std::pair<std::string, ParamNodePtr>> Params::get_names(const std::string& key,
+                                                                    const ParamDoc& doc) const {
+  if (recorder_) note(key, "names", "none", doc);
+  std::vector<std::pair<std::string, ParamNodePtr>> out;
+  const ParamNodePtr n = node_->find(key);
+  if (!n) return out;
+  n->used = true;
+  if (n->kind == ParamNode::Kind::scalar) {
+    out.emplace_back(n->as_string(), n);
+    return out;
+  }
+  if (n->kind != ParamNode::Kind::list) n->fail(key + " must be a name or a list of names");
+  for (const auto& item : n->items) out.emplace_back(item->as_string(), item);
+  return out;
 }
 
 Params Params::child(const std::string& key) const {
   auto n = node_->find(key);
   if (!n) {
-    auto empty_node = std::make_shared<ParamNode>();
-    empty_node->kind = ParamNode::Kind::map;
-    empty_node->mark = node_->mark;
-    empty_node->path = node_->path.empty() ? key : node_->path + "." + key;
-    return Params(empty_node, base_dir_);
+    n = std::make_shared<ParamNode>();
+    n->kind = ParamNode::Kind::map;
+    n->mark = node_->mark;
+    n->path = node_->path.empty() ? key : node_->path + "." + key;
   }
-  return Params(n, base_dir_);
+  Params c(n, base_dir_);
+  c.recorder_ = recorder_;
+  c.prefix_ = prefix_ + key + ".";
+  return c;
 }
 
 std::vector<std::string> Params::keys() const {
