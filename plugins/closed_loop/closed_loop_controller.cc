@@ -44,28 +44,44 @@ class ClosedLoopController final : public ggtwin::Controller {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
-    gain_ = p.get_vector_opt("gain", 3).value_or(Eigen::Vector3d(2.5, 2.5, 1.0));
-    max_linear_mps_ =
-        p.get_vector_opt("max_linear_mps", 3).value_or(Eigen::Vector3d(0.25, 0.15, 0.085));
-    descent_bias_mps_ = p.get_double("descent_bias_mps", 0.04);
-    yaw_gain_ = p.get_double("yaw_gain", 2.5);
-    max_yaw_radps_ = p.get_double("max_yaw_radps", 1.5);
-    candidates_ = static_cast<int>(p.get_int("candidates", 3));
-    average_over_ = static_cast<int>(p.get_int("average_over", 3));
-    freeze_depth_m_ = p.get_double("freeze_depth_m", 0.19);
-    width_freeze_depth_m_ = p.get_double("width_freeze_depth_m", 0.25);
-    min_quality_ = p.get_double("min_quality", 0.2);
-    grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m);
-    min_tool_z_m_ = p.get_double("min_tool_z_m", ggtwin::kDefaultMinToolZ_m);
-    width_margin_m_ = p.get_double("width_margin_m", ggtwin::kDefaultWidthMargin_m);
-    finger_gain_ = p.get_double("finger_gain_per_s", 5.0);
-    max_finger_mps_ = p.get_double("max_finger_mps", 0.1);
-    close_force_n_ = p.get_double("close_force_n", 20.0);
-    stop_force_n_ = p.get_double("stop_force_n", 5.0);
-    close_time_s_ = p.get_double("close_time_s", 0.8);
-    max_wait_s_ = p.get_double("max_wait_s", 2.0);
-    max_approach_s_ = p.get_double("max_approach_s", 12.0);
-    tolerance_m_ = p.get_double("tolerance_m", 0.003);
+    gain_ = p.get_vector("gain", Eigen::Vector3d(2.5, 2.5, 1.0),
+                         "lambda of v = lambda (T_grasp - T_tool), per axis x, y, z (1/s)");
+    max_linear_mps_ = p.get_vector("max_linear_mps", Eigen::Vector3d(0.25, 0.15, 0.085),
+                                   "the tool velocity is clipped to this, per axis x, y, z");
+    descent_bias_mps_ =
+        p.get_double("descent_bias_mps", 0.04,
+                     "constant downward speed added, so the tool descends through the goal");
+    yaw_gain_ = p.get_double("yaw_gain", 2.5, "yaw rate per radian of angle error (1/s)");
+    max_yaw_radps_ = p.get_double("max_yaw_radps", 1.5, "the yaw rate is clipped to this");
+    candidates_ = static_cast<int>(
+        p.get_int("candidates", 3, "the highest local maxima tracked from frame to frame"));
+    average_over_ =
+        static_cast<int>(p.get_int("average_over", 3, "frames the tracked grasp is averaged over"));
+    freeze_depth_m_ =
+        p.get_double("freeze_depth_m", 0.19,
+                     "the target stops updating this close to the surface (the SR300's 150 mm "
+                     "minimum range and a margin)");
+    width_freeze_depth_m_ = p.get_double("width_freeze_depth_m", 0.25,
+                                         "the opening comes only from frames taken beyond this");
+    min_quality_ = p.get_double("min_quality", 0.2, "grasps of lower quality are not tracked");
+    grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m,
+                                  "the tool goes this far below the grasp's surface");
+    min_tool_z_m_ = p.get_double("min_tool_z_m", ggtwin::kDefaultMinToolZ_m,
+                                 "the tool goes no lower than this above the table");
+    width_margin_m_ = p.get_double("width_margin_m", ggtwin::kDefaultWidthMargin_m,
+                                   "the fingers open this much wider than the predicted width");
+    finger_gain_ =
+        p.get_double("finger_gain_per_s", 5.0, "finger velocity per metre of opening error");
+    max_finger_mps_ = p.get_double("max_finger_mps", 0.1, "the finger velocity is clipped to this");
+    close_force_n_ = p.get_double("close_force_n", 20.0, "the gripper's force limit when closing");
+    stop_force_n_ =
+        p.get_double("stop_force_n", 5.0, "the descent stops when the tool is pushed up this hard");
+    close_time_s_ = p.get_double("close_time_s", 0.8, "time given to close before lifting");
+    max_wait_s_ = p.get_double("max_wait_s", 2.0, "give up when no grasp is seen for this long");
+    max_approach_s_ =
+        p.get_double("max_approach_s", 12.0, "give up when the approach takes longer than this");
+    tolerance_m_ = p.get_double("tolerance_m", 0.003,
+                                "the goal height and the lift's end count as reached this close");
     if (!(gain_.minCoeff() > 0.0)) p.fail("gain", "gains must be positive");
     if (!(max_linear_mps_.minCoeff() > 0.0)) p.fail("max_linear_mps", "limits must be positive");
     if (candidates_ < 1) p.fail("candidates", "must be >= 1");

@@ -15,20 +15,26 @@ class FileCamera final : public ggtwin::DepthCamera {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
-    folder_ = p.get_path("folder");
-    const std::string suffix = p.get_string("suffix", "");
-    rate_hz_ = p.get_double("rate_hz", 30.0);
-    loop_ = p.get_bool("loop", true);
-    read_options_.png_depth_scale_m = p.get_double("png_depth_scale_m", 0.001);
+    folder_ = p.get_path("folder", ggtwin::kRequired,
+                         "folder of depth images (.tiff, .png, .npy), played in name order");
+    const std::string suffix =
+        p.get_string("suffix", "", "only files whose names end in this; empty: every depth file");
+    rate_hz_ = p.get_double("rate_hz", 30.0, "frame rate on the run's clock");
+    loop_ = p.get_bool("loop", true, "start again after the last file; false: no frames after it");
+    read_options_.png_depth_scale_m =
+        p.get_double("png_depth_scale_m", 0.001, "metres per unit of a 16-bit PNG's depth");
     if (!(rate_hz_ > 0.0)) p.fail("rate_hz", "must be positive");
-    if (p.has("intrinsics")) {
-      intrinsics_ = ggtwin::load_intrinsics_json(p.get_path("intrinsics"));
+    if (const auto file =
+            p.get_path_opt("intrinsics", "intrinsics JSON file, instead of fx, fy, cx, cy")) {
+      intrinsics_ = ggtwin::load_intrinsics_json(*file);
     } else {
-      intrinsics_.fx = p.get_double("fx");
-      intrinsics_.fy = p.get_double("fy");
-      intrinsics_.cx = p.get_double("cx");
-      intrinsics_.cy = p.get_double("cy");
+      const char* unless = "required unless intrinsics is given";
+      intrinsics_.fx = p.get_double("fx", ggtwin::kRequired, {"focal length along x", unless});
+      intrinsics_.fy = p.get_double("fy", ggtwin::kRequired, {"focal length along y", unless});
+      intrinsics_.cx = p.get_double("cx", ggtwin::kRequired, {"principal point, column", unless});
+      intrinsics_.cy = p.get_double("cy", ggtwin::kRequired, {"principal point, row", unless});
     }
+    if (p.describing()) return;  // describe mode: no files read
     std::error_code ec;
     if (!std::filesystem::is_directory(folder_, ec))
       p.fail("folder", "not a folder: " + folder_.string());

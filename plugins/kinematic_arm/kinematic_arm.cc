@@ -25,20 +25,25 @@ class KinematicArm final : public ggtwin::Arm {
     const auto& p = ctx.params;
     // Tool frame: z points down along the approach, x is the closing direction.
     const Eigen::Vector3d start_xyz =
-        p.get_vector_opt("start_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0, 0.4));
+        p.get_vector("start_xyz_m", Eigen::Vector3d(0.0, 0.0, 0.4), "the tool's start position");
     const Eigen::Vector3d start_rpy =
-        p.get_vector_opt("start_rpy_rad", 3).value_or(Eigen::Vector3d(M_PI, 0.0, 0.0));
+        p.get_vector("start_rpy_rad", Eigen::Vector3d(M_PI, 0.0, 0.0),
+                     "the tool's start orientation, roll-pitch-yaw (pi, 0, 0: pointing down)");
     T_base_tool_ = ggtwin::pose_from_xyz_rpy(start_xyz, start_rpy);
     // Wrist camera (paper Sec. V-A), as robots/mico_kg2.urdf's camera_optical_frame:
     // 80 mm above the closed fingertips, 37.4 mm to the side (+y), tilted 14 deg about
     // x so that the optical axis leans towards the gripper axis.
     const Eigen::Vector3d cam_xyz =
-        p.get_vector_opt("camera_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0373992004, -0.08));
-    const Eigen::Vector3d cam_rpy = p.get_vector_opt("camera_rpy_rad", 3)
-                                        .value_or(Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0));
+        p.get_vector("camera_xyz_m", Eigen::Vector3d(0.0, 0.0373992004, -0.08),
+                     "the camera's position in the tool frame (as robots/mico_kg2.urdf)");
+    const Eigen::Vector3d cam_rpy =
+        p.get_vector("camera_rpy_rad", Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0),
+                     "the camera's orientation in the tool frame, roll-pitch-yaw (14 deg tilt)");
     T_tool_camera_ = ggtwin::pose_from_xyz_rpy(cam_xyz, cam_rpy);
-    max_linear_mps_ = p.get_double("max_linear_mps", 0.25);
-    max_angular_radps_ = p.get_double("max_angular_radps", 1.5);
+    max_linear_mps_ =
+        p.get_double("max_linear_mps", 0.25, "the commanded tool speed is clipped to this");
+    max_angular_radps_ = p.get_double("max_angular_radps", 1.5,
+                                      "the commanded tool rotation rate is clipped to this");
     if (!(max_linear_mps_ > 0.0)) p.fail("max_linear_mps", "must be positive");
     if (!(max_angular_radps_ > 0.0)) p.fail("max_angular_radps", "must be positive");
     world_ = ctx.world;

@@ -17,9 +17,12 @@ class KinematicGripper final : public ggtwin::Gripper {
       throw ggtwin::ConfigError(ctx.params.mark().str() +
                                 ": kinematic_gripper needs a world role (at " + ctx.role + ")");
     }
-    max_width_m_ = ctx.params.get_double("max_width_m", 0.07);  // paper: limited to ~70 mm
-    max_rate_mps_ = ctx.params.get_double("max_rate_mps", 0.1);
-    width_m_ = ctx.params.get_double("start_width_m", max_width_m_);
+    max_width_m_ = ctx.params.get_double("max_width_m", 0.07,  // paper: limited to ~70 mm
+                                         "the widest opening");
+    max_rate_mps_ =
+        ctx.params.get_double("max_rate_mps", 0.1, "how fast the opening changes, at most");
+    width_m_ = ctx.params.get_double("start_width_m", max_width_m_,
+                                     {"the opening at start", "max_width_m"});
     if (!(max_width_m_ > 0.0)) ctx.params.fail("max_width_m", "must be positive");
     if (!(max_rate_mps_ > 0.0)) ctx.params.fail("max_rate_mps", "must be positive");
     if (width_m_ < 0.0 || width_m_ > max_width_m_)

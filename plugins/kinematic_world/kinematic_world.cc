@@ -10,7 +10,7 @@ namespace {
 class KinematicWorld final : public ggtwin::World {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
-    step_s_ = ctx.params.get_double("step_s", 0.001);
+    step_s_ = ctx.params.get_double("step_s", 0.001, "fixed step of simulated time, at most 0.1 s");
     if (!(step_s_ > 0.0 && step_s_ <= 0.1))
       ctx.params.fail("step_s", "step_s must be in (0, 0.1] s");
     clock_.reset();

@@ -23,26 +23,39 @@ class KinovaArm final : public ggtwin::Arm {
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
     ggtwin::kinova::SessionOptions o;
-    o.library = p.get_string("library", o.library);
-    o.rate_hz = p.get_double("command_rate_hz", o.rate_hz);
-    o.command_timeout_s = p.get_double("command_timeout_s", o.command_timeout_s);
+    o.library =
+        p.get_string("library", o.library, "the Kinova USB API library, loaded at run time");
+    o.rate_hz = p.get_double("command_rate_hz", o.rate_hz, "commands sent to the arm per second");
+    o.command_timeout_s = p.get_double("command_timeout_s", o.command_timeout_s,
+                                       "a twist older than this is sent as zero");
     if (!(o.rate_hz > 0.0)) p.fail("command_rate_hz", "must be positive");
     if (!(o.command_timeout_s > 0.0)) p.fail("command_timeout_s", "must be positive");
-    armed_ = p.get_bool("armed", false);
-    max_linear_mps_ = p.get_double("max_linear_mps", 0.2);
-    max_angular_radps_ = p.get_double("max_angular_radps", 1.0);
+    armed_ = p.get_bool("armed", false, "false: every command is sent as zero velocity");
+    max_linear_mps_ =
+        p.get_double("max_linear_mps", 0.2, "the commanded tool speed is clipped to this");
+    max_angular_radps_ = p.get_double("max_angular_radps", 1.0,
+                                      "the commanded tool rotation rate is clipped to this");
     if (!(max_linear_mps_ > 0.0)) p.fail("max_linear_mps", "must be positive");
     if (!(max_angular_radps_ > 0.0)) p.fail("max_angular_radps", "must be positive");
     // Tool frame (closed fingertips) in Kinova's end-effector frame, and the wrist
     // camera in the tool frame (defaults as robots/mico_kg2.urdf).
-    T_ee_tool_ = ggtwin::pose_from_xyz_rpy(
-        p.get_vector_opt("tool_xyz_m", 3).value_or(Eigen::Vector3d::Zero()),
-        p.get_vector_opt("tool_rpy_rad", 3).value_or(Eigen::Vector3d::Zero()));
-    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(
-        p.get_vector_opt("camera_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0373992004, -0.08)),
-        p.get_vector_opt("camera_rpy_rad", 3)
-            .value_or(Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0)));
+    // Read one by one: the order of function arguments is unspecified, the listing's is not.
+    const Eigen::Vector3d tool_xyz =
+        p.get_vector("tool_xyz_m", Eigen::Vector3d::Zero(),
+                     "the tool frame's position in Kinova's end-effector frame");
+    const Eigen::Vector3d tool_rpy =
+        p.get_vector("tool_rpy_rad", Eigen::Vector3d::Zero(),
+                     "the tool frame's orientation in Kinova's end-effector frame, roll-pitch-yaw");
+    const Eigen::Vector3d camera_xyz =
+        p.get_vector("camera_xyz_m", Eigen::Vector3d(0.0, 0.0373992004, -0.08),
+                     "the wrist camera's position in the tool frame");
+    const Eigen::Vector3d camera_rpy =
+        p.get_vector("camera_rpy_rad", Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0),
+                     "the wrist camera's orientation in the tool frame, roll-pitch-yaw");
+    T_ee_tool_ = ggtwin::pose_from_xyz_rpy(tool_xyz, tool_rpy);
+    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(camera_xyz, camera_rpy);
     logger_ = ctx.logger;
+    if (p.describing()) return;  // describe mode: the arm is not opened
     session_ = ggtwin::kinova::Session::acquire(o);
     if (!armed_ && logger_) {
       logger_->warn(

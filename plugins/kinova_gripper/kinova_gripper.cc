@@ -19,13 +19,16 @@ class KinovaGripper final : public ggtwin::Gripper {
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
     ggtwin::kinova::SessionOptions o;
-    o.library = p.get_string("library", o.library);
-    max_width_m_ = p.get_double("max_width_m", 0.07);
-    closed_units_ = p.get_double("closed_units", 6400.0);
-    max_rate_mps_ = p.get_double("max_rate_mps", 0.1);
+    o.library = p.get_string("library", o.library,
+                             "the Kinova USB API library (the arm's session is shared)");
+    max_width_m_ = p.get_double("max_width_m", 0.07, "the opening with the fingers at 0 units");
+    closed_units_ =
+        p.get_double("closed_units", 6400.0, "finger position in Kinova units when closed");
+    max_rate_mps_ = p.get_double("max_rate_mps", 0.1, "velocity commands are clipped to this");
     if (!(max_width_m_ > 0.0)) p.fail("max_width_m", "must be positive");
     if (!(closed_units_ > 0.0)) p.fail("closed_units", "must be positive");
     if (!(max_rate_mps_ > 0.0)) p.fail("max_rate_mps", "must be positive");
+    if (p.describing()) return;  // describe mode: the hand is not opened
     session_ = ggtwin::kinova::Session::acquire(o);
   }
   void deactivate() override {

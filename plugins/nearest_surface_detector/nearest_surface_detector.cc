@@ -20,7 +20,8 @@ namespace {
 class NearestSurfaceDetector final : public ggtwin::GraspDetector {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
-    band_m_ = ctx.params.get_double("band_m", 0.02);
+    band_m_ = ctx.params.get_double("band_m", 0.02,
+                                    "the top surface: the pixels within this of the highest point");
     if (!(band_m_ > 0.0)) ctx.params.fail("band_m", "must be positive");
   }
 

@@ -58,20 +58,31 @@ class OpenLoopController final : public ggtwin::Controller {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
-    pregrasp_height_m_ = p.get_double("pregrasp_height_m", 0.17);
-    grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m);
-    min_tool_z_m_ = p.get_double("min_tool_z_m", ggtwin::kDefaultMinToolZ_m);
-    width_margin_m_ = p.get_double("width_margin_m", ggtwin::kDefaultWidthMargin_m);
-    gain_ = p.get_double("gain", 2.5);
-    max_linear_mps_ = p.get_double("max_linear_mps", 0.15);
-    max_yaw_radps_ = p.get_double("max_yaw_radps", 1.5);
-    tolerance_m_ = p.get_double("tolerance_m", 0.003);
-    close_force_n_ = p.get_double("close_force_n", 20.0);
-    stop_force_n_ = p.get_double("stop_force_n", 2.0);
-    close_time_s_ = p.get_double("close_time_s", 0.8);
-    max_wait_s_ = p.get_double("max_wait_s", 2.0);
-    max_approach_s_ = p.get_double("max_approach_s", 12.0);
-    if (p.has("view_tool_z_m")) view_tool_z_m_ = p.get_double("view_tool_z_m", 0.0);
+    pregrasp_height_m_ = p.get_double("pregrasp_height_m", 0.17,
+                                      "the pre-grasp pose is this far above the grasp pose");
+    grasp_depth_m_ = p.get_double("grasp_depth_m", ggtwin::kDefaultGraspDepth_m,
+                                  "the tool goes this far below the grasp's surface");
+    min_tool_z_m_ = p.get_double("min_tool_z_m", ggtwin::kDefaultMinToolZ_m,
+                                 "the tool goes no lower than this above the table");
+    width_margin_m_ = p.get_double("width_margin_m", ggtwin::kDefaultWidthMargin_m,
+                                   "the fingers open this much wider than the grasp width");
+    gain_ = p.get_double("gain", 2.5, "tool velocity per metre of position error (1/s)");
+    max_linear_mps_ =
+        p.get_double("max_linear_mps", 0.15, "the tool velocity is clipped to this, per axis");
+    max_yaw_radps_ = p.get_double("max_yaw_radps", 1.5, "the yaw rate is clipped to this");
+    tolerance_m_ = p.get_double("tolerance_m", 0.003, "a pose counts as reached this close");
+    close_force_n_ = p.get_double("close_force_n", 20.0, "the gripper's force limit when closing");
+    stop_force_n_ =
+        p.get_double("stop_force_n", 2.0, "the descent stops when the tool is pushed up this hard");
+    close_time_s_ = p.get_double("close_time_s", 0.8, "time given to close before lifting");
+    max_wait_s_ = p.get_double("max_wait_s", 2.0, "give up when no grasp is seen for this long");
+    max_approach_s_ =
+        p.get_double("max_approach_s", 12.0, "give up when the approach takes longer than this");
+    view_tool_z_m_ = p.get_double_opt(
+        "view_tool_z_m",
+        {"first take the tool straight to this height and look from there (0.27: the paper's "
+         "350 mm camera height)",
+         "none: look from the start pose"});
     if (!(gain_ > 0.0)) p.fail("gain", "must be positive");
     if (!(tolerance_m_ > 0.0)) p.fail("tolerance_m", "must be positive");
     if (grasp_depth_m_ < 0.0) p.fail("grasp_depth_m", "must be >= 0");

@@ -23,17 +23,21 @@ class RealsenseCamera final : public ggtwin::DepthCamera {
 
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
-    const std::string library = p.get_string("library", "librealsense2.so.2");
-    width_ = static_cast<int>(p.get_int("width", 640));
-    height_ = static_cast<int>(p.get_int("height", 480));
-    fps_ = static_cast<int>(p.get_int("fps", 30));
-    const double startup_timeout_s = p.get_double("startup_timeout_s", 5.0);
-    frame_timeout_s_ = p.get_double("frame_timeout_s", 1.0);
+    const std::string library = p.get_string("library", "librealsense2.so.2",
+                                             "the librealsense2 library, loaded at run time");
+    width_ = static_cast<int>(p.get_int("width", 640, "depth stream width"));
+    height_ = static_cast<int>(p.get_int("height", 480, "depth stream height"));
+    fps_ = static_cast<int>(p.get_int("fps", 30, "depth stream frame rate (frames per second)"));
+    const double startup_timeout_s =
+        p.get_double("startup_timeout_s", 5.0, "configure fails without a first frame by then");
+    frame_timeout_s_ =
+        p.get_double("frame_timeout_s", 1.0, "a run fails when no new frame came for this long");
     if (width_ <= 0 || height_ <= 0) p.fail("width", "width and height must be positive");
     if (fps_ <= 0) p.fail("fps", "must be positive");
     if (!(startup_timeout_s > 0.0)) p.fail("startup_timeout_s", "must be positive");
     if (!(frame_timeout_s_ > 0.0)) p.fail("frame_timeout_s", "must be positive");
     clock_ = ctx.clock;
+    if (p.describing()) return;  // describe mode: the camera is not opened
     try {
       open(library, startup_timeout_s);
     } catch (...) {

@@ -34,32 +34,51 @@ class RosArm final : public ggtwin::Arm {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
-    const std::string robot = p.get_string("robot", "m1n6s200");
+    const std::string robot = p.get_string(
+        "robot", "m1n6s200", "the kinova-ros robot type, which names the driver's topics");
     velocity_topic_ = p.get_string(
-        "velocity_topic", ggtwin::ros_bridge::driver_topic(robot, "in/cartesian_velocity"));
-    pose_topic_ =
-        p.get_string("pose_topic", ggtwin::ros_bridge::driver_topic(robot, "out/tool_pose"));
+        "velocity_topic", ggtwin::ros_bridge::driver_topic(robot, "in/cartesian_velocity"),
+        {"kinova_msgs/PoseVelocity commands go here", "/<robot>_driver/in/cartesian_velocity"});
+    pose_topic_ = p.get_string(
+        "pose_topic", ggtwin::ros_bridge::driver_topic(robot, "out/tool_pose"),
+        {"geometry_msgs/PoseStamped of the tool comes from here", "/<robot>_driver/out/tool_pose"});
     wrench_topic_ =
-        p.get_string("wrench_topic", ggtwin::ros_bridge::driver_topic(robot, "out/tool_wrench"));
-    rate_hz_ = p.get_double("command_rate_hz", 100.0);
-    const double command_timeout_s = p.get_double("command_timeout_s", 0.05);
-    pose_timeout_s_ = p.get_double("pose_timeout_s", 0.5);
-    const double startup_timeout_s = p.get_double("startup_timeout_s", 10.0);
-    armed_ = p.get_bool("armed", false);
-    max_linear_mps_ = p.get_double("max_linear_mps", 0.2);
-    max_angular_radps_ = p.get_double("max_angular_radps", 1.0);
+        p.get_string("wrench_topic", ggtwin::ros_bridge::driver_topic(robot, "out/tool_wrench"),
+                     {"geometry_msgs/WrenchStamped of the tool force comes from here",
+                      "/<robot>_driver/out/tool_wrench"});
+    rate_hz_ = p.get_double("command_rate_hz", 100.0, "commands published per second");
+    const double command_timeout_s =
+        p.get_double("command_timeout_s", 0.05, "a twist older than this is sent as zero");
+    pose_timeout_s_ = p.get_double("pose_timeout_s", 0.5,
+                                   "a tool pose older than this stops the arm and the run");
+    const double startup_timeout_s = p.get_double(
+        "startup_timeout_s", 10.0, "configure fails without a first tool pose by then");
+    armed_ = p.get_bool("armed", false, "false: every command is sent as zero velocity");
+    max_linear_mps_ =
+        p.get_double("max_linear_mps", 0.2, "the commanded tool speed is clipped to this");
+    max_angular_radps_ = p.get_double("max_angular_radps", 1.0,
+                                      "the commanded tool rotation rate is clipped to this");
     for (const char* k : {"command_rate_hz", "command_timeout_s", "pose_timeout_s",
                           "startup_timeout_s", "max_linear_mps", "max_angular_radps"}) {
       if (!(p.get_double(k, 1.0) > 0.0)) p.fail(k, "must be positive");
     }
     twist_.set_timeout(command_timeout_s);
-    T_ee_tool_ = ggtwin::pose_from_xyz_rpy(
-        p.get_vector_opt("tool_xyz_m", 3).value_or(Eigen::Vector3d::Zero()),
-        p.get_vector_opt("tool_rpy_rad", 3).value_or(Eigen::Vector3d::Zero()));
-    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(
-        p.get_vector_opt("camera_xyz_m", 3).value_or(Eigen::Vector3d(0.0, 0.0373992004, -0.08)),
-        p.get_vector_opt("camera_rpy_rad", 3)
-            .value_or(Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0)));
+    // Read one by one: the order of function arguments is unspecified, the listing's is not.
+    const Eigen::Vector3d tool_xyz =
+        p.get_vector("tool_xyz_m", Eigen::Vector3d::Zero(),
+                     "the tool frame's position in the driver's tool pose frame");
+    const Eigen::Vector3d tool_rpy = p.get_vector(
+        "tool_rpy_rad", Eigen::Vector3d::Zero(),
+        "the tool frame's orientation in the driver's tool pose frame, roll-pitch-yaw");
+    const Eigen::Vector3d camera_xyz =
+        p.get_vector("camera_xyz_m", Eigen::Vector3d(0.0, 0.0373992004, -0.08),
+                     "the wrist camera's position in the tool frame");
+    const Eigen::Vector3d camera_rpy =
+        p.get_vector("camera_rpy_rad", Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0),
+                     "the wrist camera's orientation in the tool frame, roll-pitch-yaw");
+    T_ee_tool_ = ggtwin::pose_from_xyz_rpy(tool_xyz, tool_rpy);
+    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(camera_xyz, camera_rpy);
+    if (p.describing()) return;  // describe mode: no ROS node
     if (!armed_ && ctx.logger) {
       ctx.logger->warn(
           "ros_arm is not armed: every command is sent as zero velocity (set "

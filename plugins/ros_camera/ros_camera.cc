@@ -20,15 +20,20 @@ class RosCamera final : public ggtwin::DepthCamera {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
-    depth_topic_ = p.get_string("depth_topic", "/camera/depth/image_rect_raw");
-    info_topic_ = p.get_string("info_topic", "/camera/depth/camera_info");
-    unit_m_ = p.get_double("depth_unit_m", 0.001);
-    const double startup_timeout_s = p.get_double("startup_timeout_s", 10.0);
-    frame_timeout_s_ = p.get_double("frame_timeout_s", 0.5);
+    depth_topic_ = p.get_string("depth_topic", "/camera/depth/image_rect_raw",
+                                "sensor_msgs/Image depth comes from here (16UC1 or 32FC1)");
+    info_topic_ = p.get_string("info_topic", "/camera/depth/camera_info",
+                               "sensor_msgs/CameraInfo of the depth comes from here");
+    unit_m_ = p.get_double("depth_unit_m", 0.001, "metres per unit of a 16UC1 image");
+    const double startup_timeout_s =
+        p.get_double("startup_timeout_s", 10.0, "configure fails without the camera info by then");
+    frame_timeout_s_ =
+        p.get_double("frame_timeout_s", 0.5, "a run fails when no new image came for this long");
     if (!(unit_m_ > 0.0)) p.fail("depth_unit_m", "must be positive");
     if (!(startup_timeout_s > 0.0)) p.fail("startup_timeout_s", "must be positive");
     if (!(frame_timeout_s_ > 0.0)) p.fail("frame_timeout_s", "must be positive");
     clock_ = ctx.clock;
+    if (p.describing()) return;  // describe mode: no ROS node
     node_ = std::make_unique<PluginNode>("ros_camera");
     info_sub_ = node_->handle().subscribe(info_topic_, 1, &RosCamera::on_info, this);
     image_sub_ = node_->handle().subscribe(depth_topic_, 2, &RosCamera::on_image, this);

@@ -25,22 +25,31 @@ class RosGripper final : public ggtwin::Gripper {
  public:
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
-    const std::string robot = p.get_string("robot", "m1n6s200");
-    velocity_topic_ = p.get_string("velocity_topic",
-                                   ggtwin::ros_bridge::driver_topic(robot, "in/finger_velocity"));
+    const std::string robot = p.get_string(
+        "robot", "m1n6s200", "the kinova-ros robot type, which names the driver's topics");
+    velocity_topic_ = p.get_string(
+        "velocity_topic", ggtwin::ros_bridge::driver_topic(robot, "in/finger_velocity"),
+        {"kinova_msgs/FingerPosition velocities go here", "/<robot>_driver/in/finger_velocity"});
     position_topic_ = p.get_string("position_topic",
-                                   ggtwin::ros_bridge::driver_topic(robot, "out/finger_position"));
-    max_width_m_ = p.get_double("max_width_m", 0.07);
-    closed_units_ = p.get_double("closed_units", 6400.0);
-    max_rate_mps_ = p.get_double("max_rate_mps", 0.1);
-    gain_per_s_ = p.get_double("position_gain_per_s", 4.0);
-    rate_hz_ = p.get_double("command_rate_hz", 100.0);
-    position_timeout_s_ = p.get_double("position_timeout_s", 0.5);
-    const double startup_timeout_s = p.get_double("startup_timeout_s", 10.0);
+                                   ggtwin::ros_bridge::driver_topic(robot, "out/finger_position"),
+                                   {"kinova_msgs/FingerPosition positions come from here",
+                                    "/<robot>_driver/out/finger_position"});
+    max_width_m_ = p.get_double("max_width_m", 0.07, "the opening with the fingers at 0 units");
+    closed_units_ =
+        p.get_double("closed_units", 6400.0, "finger position in Kinova units when closed");
+    max_rate_mps_ = p.get_double("max_rate_mps", 0.1, "velocity commands are clipped to this");
+    gain_per_s_ = p.get_double("position_gain_per_s", 4.0,
+                               "width targets: finger velocity per unit of position error (1/s)");
+    rate_hz_ = p.get_double("command_rate_hz", 100.0, "commands published per second");
+    position_timeout_s_ =
+        p.get_double("position_timeout_s", 0.5, "a finger position older than this stops the run");
+    const double startup_timeout_s = p.get_double(
+        "startup_timeout_s", 10.0, "configure fails without a first finger position by then");
     for (const char* k : {"max_width_m", "closed_units", "max_rate_mps", "position_gain_per_s",
                           "command_rate_hz", "position_timeout_s", "startup_timeout_s"}) {
       if (!(p.get_double(k, 1.0) > 0.0)) p.fail(k, "must be positive");
     }
+    if (p.describing()) return;  // describe mode: no ROS node
     node_ = std::make_unique<PluginNode>("ros_gripper");
     pub_ = node_->handle().advertise<kinova_msgs::FingerPosition>(velocity_topic_, 1);
     sub_ = node_->handle().subscribe(position_topic_, 1, &RosGripper::on_position, this);

@@ -67,28 +67,43 @@ class SimArm final : public ggtwin::Arm {
           (ctx.world == nullptr ? "sim_world, and the scenario has no world role"
                                 : "sim_world; the world role's plugin is not one"));
     }
-    const std::filesystem::path urdf = p.get_path("urdf", default_urdf());
-    robot_name_ = p.get_string("robot_name", "mico");
+    const std::filesystem::path urdf = p.get_path(
+        "urdf", default_urdf(), {"the robot's URDF", "robots/mico_kg2.urdf (the Mico + KG-2)"});
+    robot_name_ = p.get_string("robot_name", "mico",
+                               "the name sim_gripper and the protocols find the robot by");
     ggtwin::sim::RobotSpawnOptions spawn;
-    const Eigen::Vector3d base_xyz =
-        p.get_vector_opt("base_xyz_m", 3).value_or(Eigen::Vector3d(0.15, 0.0, 0.0));
-    const double base_yaw = p.get_double("base_yaw_rad", 0.0);
+    const Eigen::Vector3d base_xyz = p.get_vector("base_xyz_m", Eigen::Vector3d(0.15, 0.0, 0.0),
+                                                  "where the robot base stands, world frame");
+    const double base_yaw = p.get_double("base_yaw_rad", 0.0, "the robot base's turn about z");
     spawn.T_world_base.linear() =
         Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     spawn.T_world_base.translation() = base_xyz;
-    spawn.friction = p.get_double("link_friction", spawn.friction);
+    spawn.friction =
+        p.get_double("link_friction", spawn.friction, "lateral friction of every link");
     const Eigen::Vector3d start_xyz =
-        p.get_vector_opt("start_xyz_m", 3).value_or(Eigen::Vector3d(0.45, 0.0, 0.30));
-    const double start_yaw = p.get_double("start_yaw_rad", 0.0);
+        p.get_vector("start_xyz_m", Eigen::Vector3d(0.45, 0.0, 0.30),
+                     "the tool's start position, pointing down, reached by IK");
+    const double start_yaw =
+        p.get_double("start_yaw_rad", 0.0, "the tool's start turn about the vertical");
     ggtwin::sim::ArmControlLimits limits;
-    limits.max_linear_mps = p.get_double("max_linear_mps", limits.max_linear_mps);
-    limits.max_angular_radps = p.get_double("max_angular_radps", limits.max_angular_radps);
-    limits.damping = p.get_double("damping", limits.damping);
-    limits.pose_gain_per_s = p.get_double("pose_gain_per_s", limits.pose_gain_per_s);
-    limits.max_reference_lead_m = p.get_double("max_reference_lead_m", limits.max_reference_lead_m);
+    limits.max_linear_mps = p.get_double("max_linear_mps", limits.max_linear_mps,
+                                         "the commanded tool speed is clipped to this");
+    limits.max_angular_radps = p.get_double("max_angular_radps", limits.max_angular_radps,
+                                            "the commanded tool rotation rate is clipped to this");
+    limits.damping =
+        p.get_double("damping", limits.damping,
+                     "damped least squares: the damping near singularities (m or rad)");
+    limits.pose_gain_per_s =
+        p.get_double("pose_gain_per_s", limits.pose_gain_per_s,
+                     "pull towards the integrated reference pose, against sag and drift; 0: off");
+    limits.max_reference_lead_m =
+        p.get_double("max_reference_lead_m", limits.max_reference_lead_m,
+                     "how far the reference may run ahead of the tool; 0: unbounded");
     limits.max_reference_lead_rad =
-        p.get_double("max_reference_lead_rad", limits.max_reference_lead_rad);
-    limits.gravity_compensation = p.get_bool("gravity_compensation", true);
+        p.get_double("max_reference_lead_rad", limits.max_reference_lead_rad,
+                     "how far the reference may turn ahead of the tool; 0: unbounded");
+    limits.gravity_compensation =
+        p.get_bool("gravity_compensation", true, "feed-forward gravity torques on every joint");
     if (!(limits.max_linear_mps > 0.0)) p.fail("max_linear_mps", "must be positive");
     if (!(limits.max_angular_radps > 0.0)) p.fail("max_angular_radps", "must be positive");
     if (!(limits.damping >= 0.0)) p.fail("damping", "must not be negative");
@@ -97,8 +112,10 @@ class SimArm final : public ggtwin::Arm {
       p.fail("max_reference_lead_m", "must not be negative (0: unbounded)");
     if (!(limits.max_reference_lead_rad >= 0.0))
       p.fail("max_reference_lead_rad", "must not be negative (0: unbounded)");
-    const std::string tool_link = p.get_string("tool_link", "tool_frame");
-    const std::string camera_link = p.get_string("camera_link", "camera_optical_frame");
+    const std::string tool_link =
+        p.get_string("tool_link", "tool_frame", "the URDF link of the tool frame T");
+    const std::string camera_link = p.get_string("camera_link", "camera_optical_frame",
+                                                 "the URDF link of the camera's optical frame");
 
     ggtwin::sim::RobotModel model = [&] {
       try {

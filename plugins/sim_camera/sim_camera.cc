@@ -42,43 +42,61 @@ class SimCamera final : public DepthCamera {
     clock_ = ctx.clock;
     seed_ = ctx.seed;
     logger_ = ctx.logger;
-    rate_hz_ = p.get_double("rate_hz", 30.0);
+    rate_hz_ = p.get_double("rate_hz", 30.0, "frame rate on the run's clock (at most 1000)");
     if (!(rate_hz_ > 0.0 && rate_hz_ <= 1000.0)) p.fail("rate_hz", "must be in (0, 1000]");
-    const int width = static_cast<int>(p.get_int("width", 640));
-    const int height = static_cast<int>(p.get_int("height", 480));
+    const int width = static_cast<int>(p.get_int("width", 640, "image width (1-8192)"));
+    const int height = static_cast<int>(p.get_int("height", 480, "image height (1-8192)"));
     if (width < 1 || height < 1 || width > 8192 || height > 8192)
       p.fail("width", "width and height must be in 1..8192");
-    if (p.has("intrinsics")) {
-      intrinsics_ = load_intrinsics_json(p.get_path("intrinsics"));
-    } else if (p.has("fx") || p.has("fy") || p.has("cx") || p.has("cy")) {
-      intrinsics_.fx = p.get_double("fx");
-      intrinsics_.fy = p.get_double("fy");
-      intrinsics_.cx = p.get_double("cx");
-      intrinsics_.cy = p.get_double("cy");
-      intrinsics_.width = width;
-      intrinsics_.height = height;
+    if (const auto file = p.get_path_opt(
+            "intrinsics", "intrinsics JSON file, instead of fx, fy, cx, cy (default: the SR300)")) {
+      intrinsics_ = load_intrinsics_json(*file);
     } else {
-      intrinsics_ = sr300_intrinsics(width, height);
+      // Read as optional first so that describe mode lists them; given, all four are needed.
+      const bool any_given =
+          p.get_double_opt("fx", {"focal length along x, with fy, cx, cy", "the SR300's"}) ||
+          p.get_double_opt("fy", {"focal length along y", "the SR300's"}) ||
+          p.get_double_opt("cx", {"principal point, column", "the SR300's"}) ||
+          p.get_double_opt("cy", {"principal point, row", "the SR300's"});
+      if (any_given) {
+        intrinsics_.fx = p.get_double("fx");
+        intrinsics_.fy = p.get_double("fy");
+        intrinsics_.cx = p.get_double("cx");
+        intrinsics_.cy = p.get_double("cy");
+        intrinsics_.width = width;
+        intrinsics_.height = height;
+      } else {
+        intrinsics_ = sr300_intrinsics(width, height);
+      }
     }
     if (!intrinsics_.valid()) p.fail("fx", "intrinsics need positive fx, fy, width, height");
     options_ = sim::Sr300Options::from_params(p);
 
     sim::DepthRendererOptions ro;
-    ro.backend = p.get_string("backend", "egl");
+    ro.backend = p.get_string(
+        "backend", "egl", "egl: OpenGL through headless EGL; raycast: Bullet ray casting (CPU)");
     if (ro.backend != "egl" && ro.backend != "raycast")
       p.fail("backend", "expected egl or raycast, got '" + ro.backend + "'");
-    ro.egl_platform = p.get_string("egl_platform", ro.egl_platform);
-    ro.egl_device = static_cast<int>(p.get_int("egl_device", ro.egl_device));
-    ro.raycast_threads = static_cast<int>(p.get_int("raycast_threads", ro.raycast_threads));
-    ro.near_m = p.get_double("near_m", ro.near_m);
-    ro.far_m = p.get_double("far_m", ro.far_m);
+    ro.egl_platform =
+        p.get_string("egl_platform", ro.egl_platform,
+                     "auto (a hardware EGL device, else Mesa surfaceless), device or surfaceless");
+    ro.egl_device = static_cast<int>(p.get_int(
+        "egl_device", ro.egl_device, "with egl_platform device: its index; -1: the first"));
+    ro.raycast_threads = static_cast<int>(
+        p.get_int("raycast_threads", ro.raycast_threads, "threads of the raycast backend (1-64)"));
+    ro.near_m = p.get_double("near_m", ro.near_m,
+                             "near clipping plane, not above min_range_m (near objects occlude)");
+    ro.far_m = p.get_double("far_m", ro.far_m, "far clipping plane, above max_range_m");
     if (!(ro.near_m > 0.0 && ro.near_m < options_.min_range_m + 1e-12))
       p.fail("near_m", "must be positive and not above min_range_m (close objects must occlude)");
     if (!(ro.far_m > options_.max_range_m)) p.fail("far_m", "must be above max_range_m");
     if (ro.raycast_threads < 1 || ro.raycast_threads > 64)
       p.fail("raycast_threads", "must be in 1..64");
-    const bool allow_fallback = p.get_bool("allow_fallback", false);
-    render_robot_ = p.get_bool("render_robot", true);
+    const bool allow_fallback = p.get_bool(
+        "allow_fallback", false, "true: egl falls back to raycast with a warning where EGL fails");
+    render_robot_ =
+        p.get_bool("render_robot", true, "false: the arm and gripper are invisible to this camera");
+    if (p.describing()) return;  // describe mode: no renderer
     try {
       renderer_ = sim::make_depth_renderer(ro);
     } catch (const InputError& e) {

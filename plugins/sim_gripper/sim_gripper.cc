@@ -48,7 +48,8 @@ class SimGripper final : public ggtwin::Gripper {
                                      ? "sim_world, and the scenario has no world role"
                                      : "sim_world; the world role's plugin is not one"));
     }
-    const std::string robot_name = p.get_string("robot", "mico");
+    const std::string robot_name =
+        p.get_string("robot", "mico", "the robot whose fingers to drive (sim_arm's robot_name)");
     robot_ = ggtwin::sim::RobotRegistry::find(*world, robot_name);
     if (!robot_) {
       throw ggtwin::ConfigError(p.mark().str() + ": sim_gripper (role '" + ctx.role +
@@ -56,8 +57,10 @@ class SimGripper final : public ggtwin::Gripper {
                                 "' in the world: the arm role must be sim_arm (it spawns it)");
     }
     const auto& model = robot_->model();
-    const std::string left = p.get_string("left_finger_joint", "finger_joint_1");
-    const std::string right = p.get_string("right_finger_joint", "finger_joint_2");
+    const std::string left =
+        p.get_string("left_finger_joint", "finger_joint_1", "the URDF joint of the left finger");
+    const std::string right =
+        p.get_string("right_finger_joint", "finger_joint_2", "the URDF joint of the right finger");
     for (int k = 0; k < 2; ++k) {
       const std::string& name = k == 0 ? left : right;
       int j = -1;
@@ -76,39 +79,54 @@ class SimGripper final : public ggtwin::Gripper {
     const double mechanical_max = std::min(jl.upper, jr.upper) * 2.0;
     half_max_mech_m_ = 0.5 * mechanical_max;
     hold_m_[0] = hold_m_[1] = half_max_mech_m_;
-    max_width_m_ = p.get_double("max_width_m", 0.07);  // paper: opening limited to ~70 mm
+    max_width_m_ = p.get_double("max_width_m", 0.07,  // paper: opening limited to ~70 mm
+                                "the widest opening, at most the fingers' mechanical limit");
     if (!(max_width_m_ > 0.0 && max_width_m_ <= mechanical_max + 1e-12))
       p.fail("max_width_m", "must be in (0, " + std::to_string(mechanical_max) + "] m");
     max_rate_mps_ =
-        p.get_double("max_rate_mps", std::min(0.1, jl.velocity_limit + jr.velocity_limit));
+        p.get_double("max_rate_mps", std::min(0.1, jl.velocity_limit + jr.velocity_limit),
+                     {"how fast the opening changes when the fingers move freely",
+                      "0.1, or the joints' velocity limits if lower"});
     if (!(max_rate_mps_ > 0.0)) p.fail("max_rate_mps", "must be positive");
-    press_rate_mps_ = p.get_double("press_rate_mps", 0.4);
+    press_rate_mps_ =
+        p.get_double("press_rate_mps", 0.4,
+                     "how fast a finger touching an object may follow it in (>= max_rate_mps)");
     if (!(press_rate_mps_ >= max_rate_mps_))
       p.fail("press_rate_mps", "must be at least max_rate_mps");
     max_force_n_ = std::min(jl.effort_limit, jr.effort_limit);
-    force_n_ = p.get_double("force_limit_n", std::min(20.0, max_force_n_));
+    force_n_ = p.get_double("force_limit_n", std::min(20.0, max_force_n_),
+                            {"each finger's force limit until a width command sets one",
+                             "20, or the joints' effort limit if lower"});
     if (!(force_n_ > 0.0 && force_n_ <= max_force_n_))
       p.fail("force_limit_n", "must be in (0, " + std::to_string(max_force_n_) + "] N");
-    gain_per_s_ = p.get_double("width_gain_per_s", 20.0);
+    gain_per_s_ = p.get_double("width_gain_per_s", 20.0,
+                               "proportional gain of a width command: rate = gain * error");
     if (!(gain_per_s_ > 0.0)) p.fail("width_gain_per_s", "must be positive");
-    contact_distance_m_ = p.get_double("contact_distance_m", 0.002);
-    const double friction = p.get_double("finger_friction", 1.0);
+    contact_distance_m_ = p.get_double("contact_distance_m", 0.002,
+                                       "a finger within this of something is in contact");
+    const double friction = p.get_double("finger_friction", 1.0, "lateral friction of the pads");
     if (!(friction >= 0.0)) p.fail("finger_friction", "must not be negative");
-    const double start = p.get_double("start_width_m", max_width_m_);
+    const double start =
+        p.get_double("start_width_m", max_width_m_, {"the opening at start", "max_width_m"});
     if (start < 0.0 || start > max_width_m_) p.fail("start_width_m", "must be in [0, max_width_m]");
     // Soft-finger pads: a rubber patch of radius a resists twisting about the contact
     // normal up to (2/3) mu a N; 5 mm is a ~7.5 mm patch. Without it two point contacts
     // let a held cylinder swing about the closing axis and fall out on the lift.
-    const double spin = p.get_double("finger_spinning_friction_m", 0.005);
+    const double spin = p.get_double("finger_spinning_friction_m", 0.005,
+                                     "torsional friction of the pads (a rubber patch's radius)");
     if (!(spin >= 0.0)) p.fail("finger_spinning_friction_m", "must not be negative");
-    non_backdrivable_ = p.get_bool("non_backdrivable", false);
+    non_backdrivable_ = p.get_bool("non_backdrivable", false,
+                                   "true: while closing, neither finger gives back opening");
     // Bullet's float GJK misjudges millimetre shapes turned off the world's axes (its
     // tolerances are absolute, made for bodies of 5 cm and more): a pad squeezing a
     // cylinder or a face often gets no fresh contact point for seconds, and the grip
     // lives on the points made while closing. Bullet drops those once the bodies drift
     // by the manifold's breaking threshold (2 % of the smaller shape's size, 0.56 mm for
     // a pad), and a held object falls in mid-lift. A rubber pad does not let go so.
-    pad_contact_breaking_m_ = p.get_double("pad_contact_breaking_m", 0.004);
+    pad_contact_breaking_m_ =
+        p.get_double("pad_contact_breaking_m", 0.004,
+                     "the pads' contact points last until the bodies drift this far apart (at "
+                     "most 0.02); 0: Bullet's own threshold");
     if (!(pad_contact_breaking_m_ >= 0.0 && pad_contact_breaking_m_ <= 0.02))
       p.fail("pad_contact_breaking_m", "must be in [0, 0.02] m");
     for (int k = 0; k < 2; ++k) {

@@ -133,31 +133,43 @@ void BulletWorld::reset(const BulletWorldConfig& config) {
 void BulletWorld::configure(const PluginContext& ctx) {
   const Params& p = ctx.params;
   BulletWorldConfig c;
-  c.step_s = p.get_double("step_s", c.step_s);
+  c.step_s = p.get_double("step_s", c.step_s, "fixed physics step, at most 0.01 s");
   if (!(c.step_s > 0.0 && c.step_s <= 0.01)) p.fail("step_s", "step_s must be in (0, 0.01] s");
-  c.solver_iterations = static_cast<int>(p.get_int("solver_iterations", c.solver_iterations));
+  c.solver_iterations = static_cast<int>(p.get_int(
+      "solver_iterations", c.solver_iterations, "constraint solver iterations per step (1-1000)"));
   if (c.solver_iterations < 1 || c.solver_iterations > 1000)
     p.fail("solver_iterations", "solver_iterations must be in [1, 1000]");
-  c.solver_tolerance = p.get_double("solver_tolerance", c.solver_tolerance);
+  c.solver_tolerance = p.get_double(
+      "solver_tolerance", c.solver_tolerance,
+      "the solver stops early once no row changes velocity by more than this (m/s or rad/s); "
+      "0 always runs every iteration");
   if (!(c.solver_tolerance >= 0.0 && c.solver_tolerance <= 1.0))
     p.fail("solver_tolerance", "solver_tolerance must be in [0, 1] m/s");
-  c.gravity_mps2 = p.get_double("gravity_mps2", c.gravity_mps2);
-  c.table_top_z_m = p.get_double("table_top_z_m", c.table_top_z_m);
-  c.table_size_m = p.get_vector_opt("table_size_m", 3).value_or(c.table_size_m);
+  c.gravity_mps2 =
+      p.get_double("gravity_mps2", c.gravity_mps2, "gravitational acceleration, along -z");
+  c.table_top_z_m = p.get_double("table_top_z_m", c.table_top_z_m, "height of the table top");
+  c.table_size_m =
+      p.get_vector("table_size_m", c.table_size_m, "the table box's size: x, y and thickness");
   if (!(c.table_size_m.minCoeff() > 0.0)) p.fail("table_size_m", "table sizes must be positive");
-  c.table_friction = p.get_double("table_friction", c.table_friction);
-  c.workspace.center_xy_m =
-      p.get_vector_opt("workspace_center_xy_m", 2).value_or(c.workspace.center_xy_m);
-  c.table_center_xy_m = p.get_vector_opt("table_center_xy_m", 2).value_or(c.workspace.center_xy_m);
-  c.workspace.size_xy_m =
-      p.get_vector_opt("workspace_size_xy_m", 2).value_or(c.workspace.size_xy_m);
+  c.table_friction =
+      p.get_double("table_friction", c.table_friction, "Coulomb friction of the table top");
+  c.workspace.center_xy_m = p.get_vector("workspace_center_xy_m", c.workspace.center_xy_m,
+                                         "centre of the area objects are dropped into");
+  c.table_center_xy_m = p.get_vector("table_center_xy_m", c.workspace.center_xy_m,
+                                     {"centre of the table top", "workspace_center_xy_m"});
+  c.workspace.size_xy_m = p.get_vector("workspace_size_xy_m", c.workspace.size_xy_m,
+                                       "size of the area objects are dropped into (x, y)");
   if (!(c.workspace.size_xy_m.minCoeff() > 0.0))
     p.fail("workspace_size_xy_m", "workspace sizes must be positive");
-  const std::string placement = p.get_string("placement", "drop");
+  const std::string placement = p.get_string(
+      "placement", "drop",
+      "drop: the objects are shaken in a box and emptied onto the table at configure; none: "
+      "not placed (a grasp protocol drops each attempt's own)");
   if (placement != "drop" && placement != "none")
     p.fail("placement", "placement must be 'drop' or 'none', found '" + placement + "'");
-  const auto seed =
-      static_cast<std::uint64_t>(p.get_int("drop_seed", static_cast<std::int64_t>(ctx.seed)));
+  const auto seed = static_cast<std::uint64_t>(
+      p.get_int("drop_seed", static_cast<std::int64_t>(ctx.seed),
+                {"seed of the drop's orientations and spots", "the run's seed"}));
   std::vector<ObjectSpec> specs = select_objects(p);
   reset(c);
   if (placement == "drop" && !specs.empty()) drop_objects(specs, seed);
@@ -165,27 +177,19 @@ void BulletWorld::configure(const PluginContext& ctx) {
 
 std::vector<ObjectSpec> BulletWorld::select_objects(const Params& p) {
   std::vector<ObjectManifest> manifests;
-  const std::filesystem::path dir = p.get_path("objects_dir", default_objects_dir());
-  auto list = [&p](const std::string& key) {
-    std::vector<std::pair<std::string, ParamNodePtr>> out;
-    const ParamNodePtr n = p.node()->find(key);
-    if (!n) return out;
-    n->used = true;
-    if (n->kind == ParamNode::Kind::scalar) {
-      out.emplace_back(n->as_string(), n);
-      return out;
-    }
-    if (n->kind != ParamNode::Kind::list) n->fail(key + " must be a name or a list of names");
-    for (const auto& item : n->items) out.emplace_back(item->as_string(), item);
-    return out;
-  };
-  for (const auto& [set, node] : list("object_sets")) {
+  const std::filesystem::path dir =
+      p.get_path("objects_dir", default_objects_dir(),
+                 {"folder of the object-set manifests <set>.yaml",
+                  "$GGTWIN_OBJECTS_DIR, else the repository's objects/"});
+  for (const auto& [set, node] :
+       p.get_names("object_sets", "object sets to load, each <objects_dir>/<set>.yaml")) {
     const auto file = dir / (set + ".yaml");
     if (!std::filesystem::exists(file))
       node->fail("no object set '" + set + "' (" + file.string() + ")");
     manifests.push_back(load_object_manifest(file));
   }
-  for (const auto& [path, node] : list("manifests")) {
+  for (const auto& [path, node] :
+       p.get_names("manifests", "further object manifest files (relative to the scenario)")) {
     std::filesystem::path file;
     try {
       file = expand_env(path);
@@ -196,7 +200,8 @@ std::vector<ObjectSpec> BulletWorld::select_objects(const Params& p) {
     if (!std::filesystem::exists(file)) node->fail("object manifest not found: " + file.string());
     manifests.push_back(load_object_manifest(file));
   }
-  const auto wanted = list("objects");
+  const auto wanted =
+      p.get_names("objects", {"names of the objects to keep from the sets and manifests", "all"});
   std::vector<ObjectSpec> out;
   if (wanted.empty()) {
     for (const auto& m : manifests) out.insert(out.end(), m.objects.begin(), m.objects.end());

@@ -148,24 +148,46 @@ Sr300Options Sr300Options::ideal() {
 }
 
 Sr300Options Sr300Options::from_params(const Params& p) {
-  Sr300Options o = p.get_bool("imperfections", true) ? Sr300Options{} : ideal();
-  o.min_range_m = p.get_double("min_range_m", o.min_range_m);
-  o.max_range_m = p.get_double("max_range_m", o.max_range_m);
-  o.noise = p.get_bool("noise", o.noise);
-  o.noise_sigma_base_m = p.get_double("noise_sigma_base_m", o.noise_sigma_base_m);
+  // The four switches below default to off where imperfections is false (ideal()).
+  Sr300Options o =
+      p.get_bool("imperfections", true,
+                 "false: no noise, quantisation, edge or shadow dropouts (range limits and "
+                 "no-return surfaces stay)")
+          ? Sr300Options{}
+          : ideal();
+  o.min_range_m = p.get_double("min_range_m", o.min_range_m,
+                               "nearer depth is invalid (the SR300's 150 mm minimum range)");
+  o.max_range_m = p.get_double("max_range_m", o.max_range_m, "farther depth is invalid");
+  o.noise = p.get_bool("noise", o.noise, "depth noise, sigma growing with depth squared");
+  o.noise_sigma_base_m =
+      p.get_double("noise_sigma_base_m", o.noise_sigma_base_m, "noise sigma at zero depth");
   o.noise_sigma_quadratic_per_m2 =
-      p.get_double("noise_sigma_quadratic_per_m2", o.noise_sigma_quadratic_per_m2);
-  o.depth_unit_m = p.get_double("depth_unit_m", o.depth_unit_m);
-  o.edge_invalidation = p.get_bool("edge_invalidation", o.edge_invalidation);
-  o.edge_threshold_m = p.get_double("edge_threshold_m", o.edge_threshold_m);
-  o.edge_width_px = static_cast<int>(p.get_int("edge_width_px", o.edge_width_px));
-  o.no_return_cell_px = static_cast<int>(p.get_int("no_return_cell_px", o.no_return_cell_px));
-  o.projector_shadow = p.get_bool("projector_shadow", o.projector_shadow);
-  o.emitter_baseline_m = p.get_double("emitter_baseline_m", o.emitter_baseline_m);
-  o.drop_probability = p.get_double("drop_probability", o.drop_probability);
-  o.threads = static_cast<int>(p.get_int("model_threads", o.threads));
+      p.get_double("noise_sigma_quadratic_per_m2", o.noise_sigma_quadratic_per_m2,
+                   "noise sigma added per square metre of depth (sigma = base + this * z^2)");
+  o.depth_unit_m = p.get_double("depth_unit_m", o.depth_unit_m,
+                                "depth is rounded to this step; 0: no quantisation");
+  o.edge_invalidation = p.get_bool("edge_invalidation", o.edge_invalidation,
+                                   "invalidate pixels at depth discontinuities");
+  o.edge_threshold_m = p.get_double("edge_threshold_m", o.edge_threshold_m,
+                                    "a jump to a neighbour larger than this is a discontinuity");
+  o.edge_width_px =
+      static_cast<int>(p.get_int("edge_width_px", o.edge_width_px,
+                                 "pixels invalidated on each side of a discontinuity (1-16)"));
+  o.no_return_cell_px =
+      static_cast<int>(p.get_int("no_return_cell_px", o.no_return_cell_px,
+                                 "patch size in which a partly black surface loses depth (1-64)"));
+  o.projector_shadow = p.get_bool("projector_shadow", o.projector_shadow,
+                                  "invalidate what the IR projector does not light");
+  o.emitter_baseline_m =
+      p.get_double("emitter_baseline_m", o.emitter_baseline_m,
+                   "the projector's offset along the image rows, signed (+x: right)");
+  o.drop_probability = p.get_double("drop_probability", o.drop_probability,
+                                    "chance that a frame is lost (fault tests)");
+  o.threads = static_cast<int>(
+      p.get_int("model_threads", o.threads, "threads of the SR300 model's pass (1 or 2)"));
   if (o.threads != 1 && o.threads != 2) p.fail("model_threads", "must be 1 or 2");
-  o.latency_s = p.get_double("latency_s", o.latency_s);
+  o.latency_s =
+      p.get_double("latency_s", o.latency_s, "delay before a frame is available (fault tests)");
   if (!(o.min_range_m >= 0.0)) p.fail("min_range_m", "must be >= 0");
   if (!(o.max_range_m > o.min_range_m)) p.fail("max_range_m", "must be above min_range_m");
   if (!(o.noise_sigma_base_m >= 0.0)) p.fail("noise_sigma_base_m", "must be >= 0");

@@ -80,54 +80,103 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
   void configure(const ggtwin::PluginContext& ctx) override {
     const auto& p = ctx.params;
     std::optional<ggcnn::Architecture> arch;
-    if (p.has("arch")) {
+    if (const auto name = p.get_string_opt(
+            "arch", {"ggcnn or ggcnn2: the network the model must be (and the default model's)",
+                     "the model's"})) {
       try {
-        arch = ggcnn::parse_architecture(p.get_string("arch"));
+        arch = ggcnn::parse_architecture(*name);
       } catch (const std::invalid_argument& e) {
         p.fail("arch", e.what());
       }
     }
+    const std::optional<std::filesystem::path> model_file =
+        p.get_path_opt("model", {"weights: .ggcnn, official PyTorch .pt or Keras .hdf5",
+                                 "the shipped model (GG-CNN2: the official Cornell weights)"});
     const std::filesystem::path model_path =
-        p.has("model") ? p.get_path("model")
-                       : default_weights(arch.value_or(ggcnn::Architecture::ggcnn));
-    crop_px_ = static_cast<int>(p.get_int("crop_px", 400));
-    post_.q_sigma_px = p.get_double("q_sigma_px", 2.0);
-    post_.angle_sigma_px = p.get_double("angle_sigma_px", 2.0);
-    post_.width_sigma_px = p.get_double("width_sigma_px", 1.0);
-    post_.peaks.max_peaks = static_cast<int>(p.get_int("top_k", 3));
-    post_.peaks.min_distance = static_cast<int>(p.get_int("min_distance_px", 10));
-    post_.peaks.threshold = static_cast<float>(p.get_double("threshold", 0.1));
-    post_.peaks.plateau_fraction = static_cast<float>(p.get_double("plateau_fraction", 0.0));
-    centre_on_depth_ = p.get_bool("centre_on_depth", true);
-    demote_too_wide_ = p.get_bool("demote_too_wide", true);
-    centring_.grasp_depth_m = p.get_double("centre_grasp_depth_m", centring_.grasp_depth_m);
-    centring_.max_extent_m = p.get_double("centre_max_extent_m", centring_.max_extent_m);
-    centring_.max_shift_m = p.get_double("centre_max_shift_m", centring_.max_shift_m);
-    align_to_narrowest_ = p.get_bool("align_to_narrowest", true);
-    alignment_.search_rad = p.get_double("align_search_deg", 45.0) * M_PI / 180.0;
-    alignment_.step_rad = p.get_double("align_step_deg", 7.5) * M_PI / 180.0;
-    alignment_.min_gain_m = p.get_double("align_min_gain_m", alignment_.min_gain_m);
+        model_file ? *model_file : default_weights(arch.value_or(ggcnn::Architecture::ggcnn));
+    crop_px_ =
+        static_cast<int>(p.get_int("crop_px", 400, "side of the square crop centred in the frame"));
+    post_.q_sigma_px =
+        p.get_double("q_sigma_px", 2.0, "Gaussian filter of the quality map; 0: none");
+    post_.angle_sigma_px =
+        p.get_double("angle_sigma_px", 2.0, "Gaussian filter of the angle map; 0: none");
+    post_.width_sigma_px =
+        p.get_double("width_sigma_px", 1.0, "Gaussian filter of the width map; 0: none");
+    post_.peaks.max_peaks =
+        static_cast<int>(p.get_int("top_k", 3, "grasps per frame: Q's maximum, then local maxima"));
+    post_.peaks.min_distance = static_cast<int>(
+        p.get_int("min_distance_px", 10, "least distance between two local maxima"));
+    post_.peaks.threshold = static_cast<float>(
+        p.get_double("threshold", 0.1, "least quality of a local maximum (skimage semantics)"));
+    post_.peaks.plateau_fraction = static_cast<float>(
+        p.get_double("plateau_fraction", 0.0,
+                     "a grasp moves to the middle of Q's plateau within this fraction of its "
+                     "maximum; 0: off"));
+    centre_on_depth_ = p.get_bool("centre_on_depth", true,
+                                  "centre each grasp on the object along its closing axis");
+    demote_too_wide_ =
+        p.get_bool("demote_too_wide", true, "put grasps across more than the opening last");
+    centring_.grasp_depth_m =
+        p.get_double("centre_grasp_depth_m", centring_.grasp_depth_m,
+                     "centring measures the object this far below the grasp's surface");
+    centring_.max_extent_m = p.get_double("centre_max_extent_m", centring_.max_extent_m,
+                                          "an object wider than this is not centred on");
+    centring_.max_shift_m = p.get_double("centre_max_shift_m", centring_.max_shift_m,
+                                         "centring moves a grasp at most this far");
+    align_to_narrowest_ =
+        p.get_bool("align_to_narrowest", true,
+                   "turn each grasp's closing axis to where the object is narrowest");
+    alignment_.search_rad =
+        p.get_double("align_search_deg", 45.0,
+                     "a grasp turns at most this far from the network's angle (0-90)") *
+        M_PI / 180.0;
+    alignment_.step_rad =
+        p.get_double("align_step_deg", 7.5, "the turns tried are this far apart") * M_PI / 180.0;
+    alignment_.min_gain_m =
+        p.get_double("align_min_gain_m", alignment_.min_gain_m,
+                     "a grasp turns only where the object is this much narrower");
     alignment_.min_gain_fraction =
-        p.get_double("align_min_gain_fraction", alignment_.min_gain_fraction);
-    shift_off_tips_ = p.get_bool("shift_off_tips", true);
-    tips_.margin_m = p.get_double("tip_margin_m", tips_.margin_m);
-    tips_.max_shift_m = p.get_double("tip_max_shift_m", tips_.max_shift_m);
-    object_min_height_m_ = p.get_double("object_min_height_m", object_min_height_m_);
-    check_clearance_ = p.get_bool("check_finger_clearance", true);
-    centre_above_table_ = p.get_bool("centre_above_table", true);
-    clearance_.grasp_depth_m = p.get_double("clearance_grasp_depth_m", clearance_.grasp_depth_m);
-    clearance_.min_tool_z_m = p.get_double("clearance_min_tool_z_m", clearance_.min_tool_z_m);
-    clearance_.width_margin_m = p.get_double("clearance_width_margin_m", clearance_.width_margin_m);
-    clearance_.max_opening_m = p.get_double("clearance_max_opening_m", clearance_.max_opening_m);
-    clearance_.slack_m = p.get_double("clearance_slack_m", clearance_.slack_m);
+        p.get_double("align_min_gain_fraction", alignment_.min_gain_fraction,
+                     "and only where it is this fraction narrower (0-1)");
+    shift_off_tips_ =
+        p.get_bool("shift_off_tips", true,
+                   "move a grasp whose pads hang off an object's end along the pads onto it");
+    tips_.margin_m = p.get_double("tip_margin_m", tips_.margin_m,
+                                  "object kept past both pad edges after the shift");
+    tips_.max_shift_m = p.get_double("tip_max_shift_m", tips_.max_shift_m,
+                                     "a grasp moves off a tip at most this far");
+    object_min_height_m_ =
+        p.get_double("object_min_height_m", object_min_height_m_,
+                     "the geometric steps count what stands this far above the table as object");
+    check_clearance_ = p.get_bool("check_finger_clearance", true,
+                                  "check each finger's footprint against the depth");
+    centre_above_table_ = p.get_bool("centre_above_table", true,
+                                     "centring measures only what stands above the table");
+    clearance_.grasp_depth_m =
+        p.get_double("clearance_grasp_depth_m", clearance_.grasp_depth_m,
+                     "the controllers' tool depth below the grasp's surface (grasp_depth_m)");
+    clearance_.min_tool_z_m = p.get_double("clearance_min_tool_z_m", clearance_.min_tool_z_m,
+                                           "the controllers' lowest tool height (min_tool_z_m)");
+    clearance_.width_margin_m =
+        p.get_double("clearance_width_margin_m", clearance_.width_margin_m,
+                     "the controllers' opening beyond the grasp width (width_margin_m)");
+    clearance_.max_opening_m = p.get_double("clearance_max_opening_m", clearance_.max_opening_m,
+                                            "the gripper's widest opening (max_width_m)");
+    clearance_.slack_m = p.get_double("clearance_slack_m", clearance_.slack_m,
+                                      "a finger stops on what stands more than this above its tip");
     // A finger stopped on something above its tip still grips where this much of the
     // object stands between the pads above the stop (docs/design.md: why 15 mm).
-    clearance_.min_grip_m = p.get_double("clearance_min_grip_m", 0.015);
+    clearance_.min_grip_m =
+        p.get_double("clearance_min_grip_m", 0.015,
+                     "a stopped finger still grips with this much object between the pads above "
+                     "the stop");
     // That leniency holds only across objects at least this wide: beside a narrower
     // one, what stands under a finger is a step or another part, not the object's own
     // flank (docs/design.md: why 50 mm).
-    lenient_min_extent_m_ = p.get_double("clearance_lenient_min_extent_m", lenient_min_extent_m_);
-    const int threads = static_cast<int>(p.get_int("threads", 2));
+    lenient_min_extent_m_ =
+        p.get_double("clearance_lenient_min_extent_m", lenient_min_extent_m_,
+                     "clearance_min_grip_m holds only across objects at least this wide");
+    const int threads = static_cast<int>(p.get_int("threads", 2, "oneDNN threads of the network"));
     if (crop_px_ <= 0) p.fail("crop_px", "must be positive");
     if (post_.peaks.max_peaks <= 0) p.fail("top_k", "must be positive");
     if (!(post_.peaks.plateau_fraction >= 0.0f && post_.peaks.plateau_fraction < 1.0f))
@@ -155,6 +204,7 @@ class GgcnnDetector final : public ggtwin::GraspDetector {
     if (!(clearance_.min_grip_m >= 0.0)) p.fail("clearance_min_grip_m", "must not be negative");
     if (!(lenient_min_extent_m_ >= 0.0))
       p.fail("clearance_lenient_min_extent_m", "must not be negative");
+    if (p.describing()) return;  // describe mode: no weights loaded
     // ModelError is an InputError: a bad weights file exits 2 in the CLI.
     const ggcnn::NetworkModel model = ggcnn::load_network_model(model_path, arch);
     arch_ = model.architecture;
