@@ -89,3 +89,10 @@ if(TARGET datagen_tests)
   target_link_libraries(datagen_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(datagen_tests ggtwin)
 endif()
+
+# docs/parameters.md is generated from the plugins' own reads and must match them.
+add_test(NAME PluginParamsDocsMatchCode
+         COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/parameter-docs.sh" --check
+                 "$<TARGET_FILE:ggtwin>")
+set_tests_properties(PluginParamsDocsMatchCode PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "GGTWIN_PLUGIN_PATH=")
