@@ -16,7 +16,6 @@
 #include "ggtwin/scenario.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/object_manifest.h"
-#include "ggtwin/sim/robot_registry.h"
 
 namespace ggtwin::cli {
 namespace {
@@ -78,7 +77,7 @@ GraspTrial grasp_trial(std::uint64_t seed) {
   move_to_z(0.025);
   gripper.command_width(0.0, 20.0);
   run(0.8);
-  const auto robot = sim::RobotRegistry::find(world, "mico");
+  const auto robot = world.robot("mico");
   const sim::FingerBodies fingers = sim::finger_bodies(*robot);
   world.begin_lift_test(fingers);
   move_to_z(0.125);

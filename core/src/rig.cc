@@ -37,6 +37,7 @@ void Rig::build(const PluginRegistry& registry, std::uint64_t seed) {
     ctx.seed = seed;
     ctx.clock = world != nullptr ? &world->clock() : static_cast<const Clock*>(&wall_clock_);
     ctx.world = world;
+    ctx.shared = &shared_;
     ctx.logger = get_logger(b->plugin);
     managed->configure(ctx);
     if (kind == PluginKind::world) world = &managed->as<World>();

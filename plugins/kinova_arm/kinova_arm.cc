@@ -56,7 +56,7 @@ class KinovaArm final : public ggtwin::Arm {
     T_tool_camera_ = ggtwin::pose_from_xyz_rpy(camera_xyz, camera_rpy);
     logger_ = ctx.logger;
     if (p.describing()) return;  // describe mode: the arm is not opened
-    session_ = ggtwin::kinova::Session::acquire(o);
+    session_ = ggtwin::kinova::Session::acquire(ctx.shared, o);
     if (!armed_ && logger_) {
       logger_->warn(
           "kinova_arm is not armed: every command is sent as zero velocity (set "

@@ -29,7 +29,7 @@ class KinovaGripper final : public ggtwin::Gripper {
     if (!(closed_units_ > 0.0)) p.fail("closed_units", "must be positive");
     if (!(max_rate_mps_ > 0.0)) p.fail("max_rate_mps", "must be positive");
     if (p.describing()) return;  // describe mode: the hand is not opened
-    session_ = ggtwin::kinova::Session::acquire(o);
+    session_ = ggtwin::kinova::Session::acquire(ctx.shared, o);
   }
   void deactivate() override {
     if (session_) session_->command_finger_velocity(0.0);

@@ -8,9 +8,6 @@
 namespace ggtwin::kinova {
 namespace {
 
-std::mutex g_session_mutex;
-std::weak_ptr<Session> g_session;
-
 void check(int rc, const char* call) {
   if (rc != kNoErrorKinova) {
     throw InputError(std::string("Kinova USB API: ") + call + " failed with error code " +
@@ -20,12 +17,13 @@ void check(int rc, const char* call) {
 
 }  // namespace
 
-std::shared_ptr<Session> Session::acquire(const SessionOptions& options) {
-  std::lock_guard lock(g_session_mutex);
-  if (auto s = g_session.lock()) return s;
-  std::shared_ptr<Session> s(new Session(options));
-  g_session = s;
-  return s;
+std::shared_ptr<Session> Session::open(const SessionOptions& options) {
+  return std::shared_ptr<Session>(new Session(options));
+}
+
+std::shared_ptr<Session> Session::acquire(SharedResources* shared, const SessionOptions& options) {
+  if (shared == nullptr) return open(options);
+  return shared->acquire<Session>("kinova_usb", [&] { return open(options); });
 }
 
 Session::Session(const SessionOptions& options)

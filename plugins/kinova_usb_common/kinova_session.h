@@ -1,5 +1,6 @@
-// The process's connection to a Mico through the Kinova USB API: opened by the first
-// kinova plugin that asks, closed when the last lets go. A 100 Hz thread sends one
+// A connection to a Mico through the Kinova USB API, shared by the rig's kinova
+// plugins through its SharedResources (`acquire`): opened by the first that asks,
+// closed when the last lets go. A 100 Hz thread sends one
 // CARTESIAN_VELOCITY point per tick (the arm's twist while fresh, zero otherwise, plus
 // the fingers' velocity) and reads the tool pose and finger positions.
 #pragma once
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "dynamic_library.h"
+#include "ggtwin/shared_resources.h"
 #include "ggtwin/twist.h"
 #include "kinova_api.h"
 #include "periodic_thread.h"
@@ -28,9 +30,12 @@ struct SessionOptions {
 
 class Session {
  public:
-  // The shared session, opened on first use (InitAPI, StartControlAPI,
-  // SetCartesianControl). Throws InputError for a missing library, symbol or arm.
-  static std::shared_ptr<Session> acquire(const SessionOptions& options);
+  // Opens a session (InitAPI, StartControlAPI, SetCartesianControl). Throws
+  // InputError for a missing library, symbol or arm.
+  static std::shared_ptr<Session> open(const SessionOptions& options);
+  // The rig's session from `shared` (opened with `options` by the first plugin that
+  // asks), or a session of its own where there is no rig (`shared` null).
+  static std::shared_ptr<Session> acquire(SharedResources* shared, const SessionOptions& options);
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
   ~Session();  // zero velocity, StopControlAPI, CloseAPI

@@ -30,7 +30,6 @@
 #include "ggtwin/sim/contact_scan.h"
 #include "ggtwin/sim/physics_world.h"
 #include "ggtwin/sim/robot_arm_control.h"
-#include "ggtwin/sim/robot_registry.h"
 
 namespace {
 
@@ -144,7 +143,7 @@ class SimArm final : public ggtwin::Arm {
                                 std::to_string(err * 1000.0) + " mm)");
     }
     try {
-      robot_ = ggtwin::sim::RobotRegistry::spawn(*world, robot_name_, std::move(model), spawn);
+      robot_ = world->spawn_robot(robot_name_, std::move(model), spawn);
     } catch (const ggtwin::InputError& e) {
       p.fail("robot_name", e.what());
     }
@@ -224,7 +223,7 @@ class SimArm final : public ggtwin::Arm {
     world_->remove_participant(participant_);
     controller_.reset();
     robot_.reset();
-    ggtwin::sim::RobotRegistry::remove(*world_, robot_name_);
+    world_->remove_robot(robot_name_);
     world_ = nullptr;
   }
 

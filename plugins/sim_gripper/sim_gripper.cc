@@ -1,5 +1,5 @@
-// Gripper "sim_gripper": the KG-2 fingers of the robot sim_arm spawned (found in the
-// world's RobotRegistry by `robot`; configure the arm first). Each finger is a
+// Gripper "sim_gripper": the KG-2 fingers of the robot sim_arm spawned (the world
+// hands it over by the name `robot`; configure the arm first). Each finger is a
 // prismatic joint driven by a velocity motor whose impulse per step is force_limit * dt,
 // so a closing finger stalls on an object at the force limit and keeps squeezing at it
 // (the paper's fingers are compliant); width = q1 + q2. The pads carry torsional
@@ -28,7 +28,6 @@
 #include "ggtwin/gripper.h"
 #include "ggtwin/sim/contact_scan.h"
 #include "ggtwin/sim/physics_world.h"
-#include "ggtwin/sim/robot_registry.h"
 
 namespace {
 
@@ -50,7 +49,7 @@ class SimGripper final : public ggtwin::Gripper {
     }
     const std::string robot_name =
         p.get_string("robot", "mico", "the robot whose fingers to drive (sim_arm's robot_name)");
-    robot_ = ggtwin::sim::RobotRegistry::find(*world, robot_name);
+    robot_ = world->robot(robot_name);
     if (!robot_) {
       throw ggtwin::ConfigError(p.mark().str() + ": sim_gripper (role '" + ctx.role +
                                 "') found no robot '" + robot_name +

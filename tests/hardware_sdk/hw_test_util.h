@@ -10,6 +10,7 @@
 #include "ggtwin/logging.h"
 #include "ggtwin/managed_plugin.h"
 #include "ggtwin/plugin_loader.h"
+#include "ggtwin/shared_resources.h"
 
 namespace ggtwin::test {
 
@@ -28,6 +29,7 @@ struct PluginUnderTest {
     ctx.params = Params::from_yaml(yaml, "inline");
     ctx.clock = &clock;
     ctx.logger = get_logger("test");
+    ctx.shared = shared;
     managed->configure(ctx);
   }
   template <class I>
@@ -36,6 +38,7 @@ struct PluginUnderTest {
   }
   LoadedPlugin loaded;
   SteadyClock clock;
+  SharedResources* shared = nullptr;  // a rig's store, where a test shares one
   std::unique_ptr<ManagedPlugin> managed;
 };
 

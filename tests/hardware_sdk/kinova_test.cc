@@ -188,8 +188,11 @@ TEST(KinovaArm, ADeviceErrorStopsTheArmAndEndsTheRunWithTheCode) {
 
 TEST(KinovaGripper, SharesTheArmSessionAndDrivesTheFingers) {
   FakeKinova fake;
+  SharedResources rig_store;  // what a Rig hands its plugins
   PluginUnderTest arm("kinova_arm", PluginKind::arm);
   PluginUnderTest gripper("kinova_gripper", PluginKind::gripper);
+  arm.shared = &rig_store;
+  gripper.shared = &rig_store;
   arm.configure(arm_config(true));
   gripper.configure("library: " + std::string(GGTWIN_FAKE_KINOVA) + "\nmax_width_m: 0.08\n");
   arm.managed->activate();

@@ -14,7 +14,6 @@
 #include "ggtwin/rig.h"
 #include "ggtwin/scenario.h"
 #include "ggtwin/sim/bullet_world.h"
-#include "ggtwin/sim/robot_registry.h"
 #include "sim_rig.h"
 
 namespace {
@@ -196,12 +195,29 @@ TEST(SimWorldWithRobot, ResetIsRefusedWhileARobotIsSpawned) {
   SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20));
   auto& world = dynamic_cast<ggtwin::sim::BulletWorld&>(s.world());
   EXPECT_THROW(world.reset(world.config()), ggtwin::InputError);
-  EXPECT_TRUE(ggtwin::sim::RobotRegistry::find(world, "mico") != nullptr);
-  EXPECT_THROW(
-      ggtwin::sim::RobotRegistry::spawn(
-          world, "mico",
-          ggtwin::sim::RobotModel(ggtwin::sim::RobotRegistry::find(world, "mico")->model())),
-      ggtwin::InputError);
+  ASSERT_TRUE(world.robot("mico") != nullptr);
+  EXPECT_THROW(world.spawn_robot("mico", ggtwin::sim::RobotModel(world.robot("mico")->model())),
+               ggtwin::InputError);
+}
+
+TEST(SimWorldWithRobot, EachWorldOwnsTheRobotsSpawnedIntoIt) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.20));
+  const ggtwin::sim::RobotModel mico(s.world().robot("mico")->model());
+  EXPECT_EQ(s.world().robot_names(), std::vector<std::string>{"mico"});
+  {
+    // Another world sees none of it, takes the same name, and goes with its robot.
+    ggtwin::sim::BulletWorld other;
+    EXPECT_TRUE(other.robot_names().empty());
+    EXPECT_EQ(other.robot("mico"), nullptr);
+    const auto spawned = other.spawn_robot("mico", ggtwin::sim::RobotModel(mico));
+    EXPECT_EQ(other.robot("mico"), spawned);
+    other.spawn_robot("second", ggtwin::sim::RobotModel(mico));
+    EXPECT_EQ(other.robot_names(), (std::vector<std::string>{"mico", "second"}));
+    other.remove_robot("second");
+    EXPECT_EQ(other.robot("second"), nullptr);
+    other.remove_robot("unknown");  // no-op
+  }
+  EXPECT_TRUE(s.world().robot("mico") != nullptr);
 }
 
 }  // namespace

@@ -12,7 +12,6 @@
 #include "ggtwin/rig.h"
 #include "ggtwin/scenario.h"
 #include "ggtwin/sim/physics_world.h"
-#include "ggtwin/sim/robot_registry.h"
 #include "test_box.h"
 
 namespace ggtwin::test {
@@ -62,7 +61,7 @@ class SimRig {
     return arm.T_base_tool().translation().z();
   }
   ggtwin::sim::FingerBodies fingers() {
-    return ggtwin::sim::finger_bodies(*ggtwin::sim::RobotRegistry::find(world(), "mico"));
+    return ggtwin::sim::finger_bodies(*world().robot("mico"));
   }
 
  private:

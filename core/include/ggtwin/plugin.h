@@ -19,13 +19,15 @@
 namespace ggtwin {
 
 class World;
+class SharedResources;
 
 struct PluginContext {
   std::string role;  // the scenario's name for this instance, e.g. "camera"
   Params params;     // this instance's parameters
   std::uint64_t seed = 0;
-  const Clock* clock = nullptr;  // never null once configured by the runner
-  World* world = nullptr;        // the simulation service, or null on hardware
+  const Clock* clock = nullptr;       // never null once configured by the runner
+  World* world = nullptr;             // the simulation service, or null on hardware
+  SharedResources* shared = nullptr;  // the rig's (shared_resources.h); null outside one
   std::shared_ptr<spdlog::logger> logger;
 };
 

@@ -15,6 +15,7 @@
 #include "ggtwin/gripper.h"
 #include "ggtwin/managed_plugin.h"
 #include "ggtwin/scenario.h"
+#include "ggtwin/shared_resources.h"
 #include "ggtwin/world.h"
 
 namespace ggtwin {
@@ -47,6 +48,7 @@ class Rig {
   void teardown();
   [[nodiscard]] const ManagedPlugin& get(PluginKind kind) const;
   const Scenario& scenario_;
+  SharedResources shared_;  // declared before the plugins: it outlives them
   std::map<PluginKind, std::unique_ptr<ManagedPlugin>> plugins_;
   std::vector<PluginKind> order_;
   SteadyClock wall_clock_;

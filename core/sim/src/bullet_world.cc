@@ -76,6 +76,7 @@ BulletWorld::BulletWorld() : BulletWorld(BulletWorldConfig{}) {}
 BulletWorld::BulletWorld(const BulletWorldConfig& config) { reset(config); }
 
 BulletWorld::~BulletWorld() {
+  remove_all_robots();
   remove_all_objects();
   remove_fence();
   if (bullet_ && bullet_->table) bullet_->world.removeRigidBody(bullet_->table.get());

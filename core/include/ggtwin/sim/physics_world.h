@@ -13,10 +13,13 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "ggtwin/sim/object_spec.h"
+#include "ggtwin/sim/robot_multibody.h"
 #include "ggtwin/world.h"
 
 class btCollisionObject;
@@ -120,6 +123,33 @@ class PhysicsWorld : public World {
   // A hash of every body's pose and velocity and every multibody's joint state, bit
   // for bit (determinism checks), FNV-1a over the raw floating-point bytes.
   [[nodiscard]] virtual std::uint64_t state_hash() const = 0;
+
+  // --- robots ---
+  // The world owns the robots spawned into it, by name, and hands them to the plugins
+  // that share one (the arm plugin spawns the Mico, the gripper plugin drives its
+  // fingers). A robot holds references into the dynamics world: the world removes its
+  // robots before it goes, and a plugin must let go of one before its world does.
+  // A name already taken is an InputError naming it.
+  std::shared_ptr<RobotMultiBody> spawn_robot(const std::string& name, RobotModel model,
+                                              const RobotSpawnOptions& options = {});
+  // The robot `name`, or null.
+  [[nodiscard]] std::shared_ptr<RobotMultiBody> robot(const std::string& name) const;
+  [[nodiscard]] std::vector<std::string> robot_names() const;  // sorted
+  // Forgets `name` (the robot leaves the world once nobody holds it); unknown: no-op.
+  void remove_robot(const std::string& name);
+
+ protected:
+  // For the derived world's destructor, before its dynamics world goes.
+  void remove_all_robots();
+
+ private:
+  std::map<std::string, std::shared_ptr<RobotMultiBody>> robots_;
 };
+
+// The Bullet colliders of a two-finger gripper's fingers (links `left_link` and
+// `right_link` of `robot`), as the lift test wants them. An unknown link or a finger
+// without collision shapes is an InputError.
+FingerBodies finger_bodies(const RobotMultiBody& robot, const std::string& left_link = "finger_1",
+                           const std::string& right_link = "finger_2");
 
 }  // namespace ggtwin::sim

@@ -16,7 +16,6 @@
 #include "ggtwin/sim/datagen/grasp_candidates.h"
 #include "ggtwin/sim/grasp_collision.h"
 #include "ggtwin/sim/lift_grip_watch.h"
-#include "ggtwin/sim/robot_registry.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -427,7 +426,7 @@ std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
   if (world == nullptr)
     throw ConfigError(ctx.scenario.file.string() + ": protocol '" + protocol_name(cfg.kind) +
                       "' needs a simulated world (world: sim_world)");
-  const auto robot = RobotRegistry::find(*world, cfg.robot);
+  const auto robot = world->robot(cfg.robot);
   if (!robot)
     throw ConfigError(ctx.scenario.file.string() + ": no robot '" + cfg.robot +
                       "' in the world (the arm must be sim_arm; protocol.robot names it)");
