@@ -28,7 +28,8 @@ struct Landing {
 // A table 0.5 m below the camera with a 60 x 20 px box 50 mm proud of it, right below
 // the camera: the grasp is at (0, 0, 0.10) in the base frame, the pre-grasp pose 0.17 m
 // above the grasp pose (tool 0.05 m), the tool starting at 0.55 m.
-Landing run_open_loop(const Eigen::Matrix3d& I_plus_C) {
+Landing run_open_loop(const Eigen::Matrix3d& I_plus_C,
+                      ControlLoop::PoseFeedback feedback = ControlLoop::PoseFeedback::measured) {
   const std::filesystem::path dir = std::filesystem::path(GGTWIN_TEST_BINARY_DIR) / "tests" /
                                     "scratch" / "kinematic_error_phases";
   std::filesystem::create_directories(dir / "frames");
@@ -39,7 +40,7 @@ Landing run_open_loop(const Eigen::Matrix3d& I_plus_C) {
   Rig rig(sc, registry, 1);
   rig.controller().begin_attempt(1);
   ControlLoop loop(rig, 100.0);
-  loop.set_linear_velocity_error(I_plus_C);
+  loop.set_linear_velocity_error(I_plus_C, feedback);
   Landing out;
   std::optional<Eigen::Vector3d> descent_start, close;
   for (int i = 0; i < 3000 && !close; ++i) {
@@ -88,6 +89,15 @@ TEST(KinematicErrorPhases, TheDescentEndsAtTheGraspHeightTheArmMeasures) {
   const Landing l = run_open_loop(M);
   EXPECT_NEAR(l.at_close_m.z(), 0.05, 0.004);
   EXPECT_NEAR(l.at_close_m.x(), 0.0, 0.004);
+}
+
+TEST(KinematicErrorPhases, ARobotThatBelievesItsCommandsEndsItsDescentOffTheGrasp) {
+  // `commanded` feedback: the controller's tool pose follows the undistorted command,
+  // so the 20 % fast descent ends where the robot believes it reached 0.05 m: 34 mm low.
+  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+  M(2, 2) = 1.2;
+  const Landing l = run_open_loop(M, ControlLoop::PoseFeedback::commanded);
+  EXPECT_NEAR(l.at_close_m.z(), 0.05 - 0.2 * 0.17, 0.004);
 }
 
 }  // namespace

@@ -30,11 +30,22 @@ class ControlLoop {
   // linear velocity (v a row vector) of velocity-controlled commands, C drawn once per
   // attempt; a `pose_move` command is the arm's own position control and goes
   // undistorted (the paper's open loop is under error only for its descent from the
-  // pre-grasp pose). Identity: none. As in the paper's experiment, only the command is
-  // distorted: the tool pose the controller sees and the frames' camera pose are the
-  // arm's measured ones (the paper's controllers read the driver's tool pose), so a
-  // controller that servos on its tool pose towards a fixed target still converges.
-  void set_linear_velocity_error(const Eigen::Matrix3d& I_plus_C) { I_plus_C_ = I_plus_C; }
+  // pre-grasp pose). Identity: none.
+  //  - `measured` (the paper's experiment): only the command is distorted; the tool pose
+  //    the controller sees and the frames' camera pose are the arm's measured ones (the
+  //    paper's controllers read the driver's tool pose), so a controller that servos on
+  //    its tool pose towards a fixed target still converges.
+  //  - `commanded`: a robot whose own kinematic model is wrong; its idea of where its
+  //    tool and camera are follows the commanded v, so the controller's tool pose and
+  //    the frames' camera pose carry the accumulated difference and only what the
+  //    camera sees relative to itself corrects it.
+  enum class PoseFeedback { measured, commanded };
+  void set_linear_velocity_error(const Eigen::Matrix3d& I_plus_C,
+                                 PoseFeedback feedback = PoseFeedback::measured) {
+    I_plus_C_ = I_plus_C;
+    feedback_ = feedback;
+    believed_minus_real_m_.setZero();
+  }
   // The scenario's safety limits, applied to every twist before it reaches the arm.
   [[nodiscard]] SafetyLimits& safety() { return safety_; }
 
@@ -46,6 +57,8 @@ class ControlLoop {
   SafetyLimits safety_;
   bool wants_frames_ = true;  // the controller's last word on frames
   Eigen::Matrix3d I_plus_C_ = Eigen::Matrix3d::Identity();
+  PoseFeedback feedback_ = PoseFeedback::measured;
+  Eigen::Vector3d believed_minus_real_m_ = Eigen::Vector3d::Zero();  // `commanded` only
 };
 
 }  // namespace ggtwin

@@ -158,9 +158,11 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   if (job.sigma > 0.0) {
     const Eigen::Matrix3d M = sample_kinematic_error(
         job.sigma, derive_seed(job.error_seed, static_cast<std::uint64_t>(attempt_in_job)));
-    loop.set_linear_velocity_error(M);
+    loop.set_linear_velocity_error(M, cfg.pose_feedback);
     rec["kinematic_error"] = {
         {"I_plus_C", {vec_json(M.row(0)), vec_json(M.row(1)), vec_json(M.row(2))}}};
+    if (cfg.pose_feedback == ControlLoop::PoseFeedback::commanded)
+      rec["kinematic_error"]["pose_feedback"] = "commanded";
   }
   std::optional<PlannedMovement> movement;
   if (cfg.moves) {

@@ -124,6 +124,11 @@ GraspProtocolConfig read_grasp_protocol_config(GraspProtocolKind kind, const Par
     for (double s : c.sigmas)
       if (!(s >= 0.0 && s < 1.0)) p.fail("sigmas", "every sigma must be in [0, 1)");
     if (c.sigmas.empty()) p.fail("sigmas", "give at least one sigma");
+    const std::string feedback = p.get_string("pose_feedback", "measured");
+    if (feedback == "commanded")
+      c.pose_feedback = ControlLoop::PoseFeedback::commanded;
+    else if (feedback != "measured")
+      p.fail("pose_feedback", "must be 'measured' (the paper's experiment) or 'commanded'");
   }
   c.control_rate_hz = p.get_double("control_rate_hz", c.control_rate_hz);
   if (!(c.control_rate_hz > 0.0 && c.control_rate_hz <= 1000.0))

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ggtwin/control_loop.h"
 #include "ggtwin/params.h"
 #include "ggtwin/protocol.h"
 #include "ggtwin/sim/grasp_experiment.h"
@@ -29,6 +30,8 @@ struct GraspProtocolConfig {
   std::int64_t trials = 10;  // per object, sigma and controller; runs for clutter
   std::vector<ControllerVariant> controllers;
   std::vector<double> sigmas{0.0};
+  // kinematic_error: what the controller is told of the tool's pose (control_loop.h).
+  ControlLoop::PoseFeedback pose_feedback = ControlLoop::PoseFeedback::measured;
   double control_rate_hz = 100.0;
   double max_attempt_s = 20.0;  // simulated
   double lift_hold_s = 0.5;

@@ -32,15 +32,18 @@ Json run_identity(const GraspProtocolConfig& c, const Scenario& scenario, std::u
   for (const auto& o : c.objects) objects.push_back(o.set + "/" + o.name);
   Json controllers = Json::array();
   for (const auto& v : c.controllers) controllers.push_back(v.plugin);
-  return {{"scenario", scenario.name},
-          {"scenario_file", scenario.file.string()},
-          {"protocol", protocol_name(c.kind)},
-          {"seed", seed},
-          {"trials", c.trials},
-          {"objects", objects},
-          {"controllers", controllers},
-          {"sigmas", c.sigmas},
-          {"jobs", jobs}};
+  Json id = {{"scenario", scenario.name},
+             {"scenario_file", scenario.file.string()},
+             {"protocol", protocol_name(c.kind)},
+             {"seed", seed},
+             {"trials", c.trials},
+             {"objects", objects},
+             {"controllers", controllers},
+             {"sigmas", c.sigmas},
+             {"jobs", jobs}};
+  // Another kind of error is another run: resuming must not mix them.
+  if (c.pose_feedback == ControlLoop::PoseFeedback::commanded) id["pose_feedback"] = "commanded";
+  return id;
 }
 
 void check_or_write_identity(const std::filesystem::path& dir, const Json& identity) {
