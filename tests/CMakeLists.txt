@@ -25,6 +25,15 @@ add_dependencies(ggtwin_core_tests ${GGTWIN_TEST_PLUGIN_TARGETS} ggtwin)
 get_property(ggtwin_plugin_targets GLOBAL PROPERTY GGTWIN_PLUGIN_TARGETS)
 add_dependencies(ggtwin_core_tests ${ggtwin_plugin_targets})
 
+# The layering (apps -> plugins -> sim -> core): no include runs back up.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layering.IncludesRunDownTheLayers
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME layering.TheCheckCatchesEachKindOfViolation
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py
+                 --self-test)
+
 # Out-of-tree plugin: install this build into a scratch prefix, build tests/out_of_tree_plugin
 # against it with find_package(ggtwin), and load the result with the installed ggtwin.
 add_test(NAME out_of_tree_plugin_builds_and_loads
