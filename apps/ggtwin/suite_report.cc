@@ -44,23 +44,25 @@ int write_suite_report(const std::filesystem::path& dir,
        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:4px 8px;"
        "text-align:left}td.no{color:#b00}</style></head><body>\n<h1>"
     << title << "</h1>\n<p>" << html_escape(suite.value("description", ""))
-    << ". Success counts with 95 % Wilson intervals; <i>paper inside</i> says whether the "
-       "paper's figure lies inside the twin's interval.</p>\n";
+    << ". Success counts with 95 % Wilson intervals; the paper's interval comes from its "
+       "count (a percentage: of as many attempts as the twin's row, 10 per object as in the "
+       "paper), and <i>twin inside</i> says whether the twin's rate lies in it.</p>\n";
   h << "<table><tr><th>experiment</th><th>row</th><th>twin</th><th>%</th><th>95 %</th>"
-       "<th>paper</th><th>paper inside</th></tr>\n";
+       "<th>paper</th><th>paper's 95 %</th><th>twin inside</th></tr>\n";
   for (const SuiteRow& r : suite_rows(dir)) {
     char cells[160];
     const double rate = r.trials > 0 ? 100.0 * r.successes / r.trials : 0.0;
     std::snprintf(cells, sizeof cells, "<td>%lld/%lld</td><td>%.1f</td><td>%.1f&ndash;%.1f</td>",
                   static_cast<long long>(r.successes), static_cast<long long>(r.trials), rate,
                   100 * r.ci95_low, 100 * r.ci95_high);
-    std::string inside;
-    if (r.paper_fraction)
-      inside = *r.paper_fraction >= r.ci95_low && *r.paper_fraction <= r.ci95_high
-                   ? "<td>yes</td>"
-                   : "<td class=no>no</td>";
-    else
-      inside = "<td></td>";
+    std::string inside = "<td></td><td></td>";
+    if (r.twin_inside_paper) {
+      char paper_ci[64];
+      std::snprintf(paper_ci, sizeof paper_ci, "<td>%.1f&ndash;%.1f</td>", 100 * r.paper_ci95_low,
+                    100 * r.paper_ci95_high);
+      inside =
+          std::string(paper_ci) + (*r.twin_inside_paper ? "<td>yes</td>" : "<td class=no>no</td>");
+    }
     h << "<tr><td><a href='" << html_escape(r.experiment) << "/report.html'>"
       << html_escape(r.experiment) << "</a></td><td>" << html_escape(r.row) << "</td>" << cells
       << "<td>" << html_escape(r.paper) << "</td>" << inside << "</tr>\n";

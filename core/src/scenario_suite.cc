@@ -12,6 +12,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/params.h"
 #include "ggtwin/scenario.h"
+#include "ggtwin/wilson_interval.h"
 
 namespace ggtwin {
 namespace {
@@ -69,6 +70,13 @@ SuiteRow row_from(const std::string& experiment, const std::string& key, const J
   if (paper.is_object() && paper.contains(key)) {
     r.paper = paper[key].get<std::string>();
     r.paper_fraction = paper_fraction(r.paper);
+    if (const auto count = paper_count(r.paper, r.trials)) {
+      const RateInterval ci = wilson_interval(count->first, count->second);
+      r.paper_ci95_low = ci.low;
+      r.paper_ci95_high = ci.high;
+      const double rate = r.trials > 0 ? static_cast<double>(r.successes) / r.trials : 0.0;
+      r.twin_inside_paper = r.trials > 0 && rate >= ci.low && rate <= ci.high;
+    }
   }
   return r;
 }
@@ -222,21 +230,22 @@ std::vector<SuiteRow> suite_rows(const std::filesystem::path& out_dir) {
 }
 
 void print_suite_rows(const std::vector<SuiteRow>& rows, std::ostream& out) {
-  char buf[320];
-  std::snprintf(buf, sizeof buf, "%-22s %-28s %-11s %-7s %-15s %-9s %s\n", "experiment", "row",
-                "successes", "%", "95 % (Wilson)", "paper", "paper inside");
+  char buf[360];
+  std::snprintf(buf, sizeof buf, "%-22s %-28s %-11s %-7s %-15s %-9s %-15s %s\n", "experiment",
+                "row", "successes", "%", "95 % (Wilson)", "paper", "paper's 95 %", "twin inside");
   out << buf;
   for (const SuiteRow& r : rows) {
     const double rate = r.trials > 0 ? static_cast<double>(r.successes) / r.trials : 0.0;
     const std::string count = std::to_string(r.successes) + "/" + std::to_string(r.trials);
-    char ci[48];
+    char ci[48], paper_ci[48] = "";
     std::snprintf(ci, sizeof ci, "%.1f-%.1f", 100 * r.ci95_low, 100 * r.ci95_high);
-    const char* inside = !r.paper_fraction ? ""
-                         : (*r.paper_fraction >= r.ci95_low && *r.paper_fraction <= r.ci95_high)
-                             ? "yes"
-                             : "no";
-    std::snprintf(buf, sizeof buf, "%-22s %-28s %-11s %-7.1f %-15s %-9s %s\n", r.experiment.c_str(),
-                  r.row.c_str(), count.c_str(), 100 * rate, ci, r.paper.c_str(), inside);
+    if (r.twin_inside_paper)
+      std::snprintf(paper_ci, sizeof paper_ci, "%.1f-%.1f", 100 * r.paper_ci95_low,
+                    100 * r.paper_ci95_high);
+    const char* inside = !r.twin_inside_paper ? "" : *r.twin_inside_paper ? "yes" : "no";
+    std::snprintf(buf, sizeof buf, "%-22s %-28s %-11s %-7.1f %-15s %-9s %-15s %s\n",
+                  r.experiment.c_str(), r.row.c_str(), count.c_str(), 100 * rate, ci,
+                  r.paper.c_str(), paper_ci, inside);
     out << buf;
   }
 }
@@ -251,6 +260,20 @@ std::optional<double> paper_fraction(const std::string& figure) {
   if (std::sscanf(figure.c_str(), "%lf %%%c", &p, &rest) == 1 && p >= 0.0 && p <= 100.0)
     return p / 100.0;
   return std::nullopt;
+}
+
+std::optional<std::pair<std::int64_t, std::int64_t>> paper_count(const std::string& figure,
+                                                                 std::int64_t attempts) {
+  const auto f = paper_fraction(figure);
+  if (!f) return std::nullopt;
+  if (figure.find('/') != std::string::npos) {
+    long long k = 0, n = 0;
+    std::sscanf(figure.c_str(), "%lld/%lld", &k, &n);
+    return std::make_pair(static_cast<std::int64_t>(k), static_cast<std::int64_t>(n));
+  }
+  if (attempts <= 0) return std::nullopt;
+  return std::make_pair(static_cast<std::int64_t>(std::lround(*f * static_cast<double>(attempts))),
+                        attempts);
 }
 
 }  // namespace ggtwin

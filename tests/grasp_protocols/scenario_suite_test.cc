@@ -69,7 +69,14 @@ TEST(ScenarioSuite, EachMemberRunsIntoItsFolderAsAlone) {
   ASSERT_TRUE(rows[0].paper_fraction.has_value());
   EXPECT_DOUBLE_EQ(*rows[0].paper_fraction, 0.5);
   EXPECT_LE(rows[0].ci95_low, rows[0].ci95_high);
-  EXPECT_NE(r.output.find("paper inside"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("twin inside"), std::string::npos) << r.output;
+  // The paper's 1/2 as an interval, and the twin's rate against it.
+  EXPECT_NEAR(rows[0].paper_ci95_low, 0.0945, 1e-3);
+  EXPECT_NEAR(rows[0].paper_ci95_high, 0.9055, 1e-3);
+  ASSERT_TRUE(rows[0].twin_inside_paper.has_value());
+  const double rate = static_cast<double>(rows[0].successes) / rows[0].trials;
+  EXPECT_EQ(*rows[0].twin_inside_paper,
+            rate >= rows[0].paper_ci95_low && rate <= rows[0].paper_ci95_high);
 
   const auto rep = run_ggtwin("report " + (dir / "out").string());
   ASSERT_EQ(rep.exit_code, 0) << rep.output;
@@ -116,6 +123,9 @@ TEST(ScenarioSuite, ThePapersFiguresReadAsCountsOrPercentages) {
   EXPECT_FALSE(paper_fraction("lots").has_value());
   EXPECT_FALSE(paper_fraction("50/60x").has_value());
   EXPECT_FALSE(paper_fraction("120 %").has_value());
+  EXPECT_EQ(paper_count("109/120", 7), std::make_pair(std::int64_t{109}, std::int64_t{120}));
+  EXPECT_EQ(paper_count("73 %", 120), std::make_pair(std::int64_t{88}, std::int64_t{120}));
+  EXPECT_FALSE(paper_count("73 %", 0).has_value());
 }
 
 }  // namespace

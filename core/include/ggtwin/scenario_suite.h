@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ggtwin/protocol.h"
@@ -56,6 +57,11 @@ struct SuiteRow {
   double ci95_low = 0.0, ci95_high = 0.0;  // Wilson
   std::string paper;                       // as the suite file gives it; empty: none
   std::optional<double> paper_fraction;
+  // The paper's 95 % Wilson interval: from its count, or for a percentage from the
+  // row's attempts (the paper ran as many: 10 per object), and whether the twin's rate
+  // lies inside it.
+  double paper_ci95_low = 0.0, paper_ci95_high = 0.0;
+  std::optional<bool> twin_inside_paper;
 };
 // From OUT/suite.json and each member's summary.json; a member without a summary (not
 // run yet, or failed) gives no rows. Throws InputError when OUT holds no suite.
@@ -65,5 +71,9 @@ void print_suite_rows(const std::vector<SuiteRow>& rows, std::ostream& out);
 // The paper's figure as a fraction: "109/120" -> 0.908, "73 %" -> 0.73; nullopt if it
 // is neither.
 std::optional<double> paper_fraction(const std::string& figure);
+// The paper's figure as successes of attempts: "109/120" -> (109, 120); "73 %" of
+// `attempts` -> (round(0.73 attempts), attempts).
+std::optional<std::pair<std::int64_t, std::int64_t>> paper_count(const std::string& figure,
+                                                                 std::int64_t attempts);
 
 }  // namespace ggtwin
