@@ -14,7 +14,7 @@ TEST(SharedResources, OpenedByTheFirstAskerAndClosedWithTheLastHolder) {
   int opened = 0;
   const auto open = [&] {
     ++opened;
-    return std::make_shared<std::string>("session " + std::to_string(opened));
+    return std::make_shared<std::string>("connection " + std::to_string(opened));
   };
   auto a = store.acquire<std::string>("usb", open);
   auto b = store.acquire<std::string>("usb", open);
@@ -26,7 +26,7 @@ TEST(SharedResources, OpenedByTheFirstAskerAndClosedWithTheLastHolder) {
   a.reset();
   b.reset();
   const auto again = store.acquire<std::string>("usb", open);
-  EXPECT_EQ(*again, "session 3");
+  EXPECT_EQ(*again, "connection 3");
 }
 
 TEST(SharedResources, ANameHeldWithAnotherTypeIsRefused) {
