@@ -9,6 +9,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/transforms.h"
 #include "ggtwin/world.h"
+#include "ggtwin/wrist_camera_mount.h"
 
 namespace {
 
@@ -30,16 +31,7 @@ class KinematicArm final : public ggtwin::Arm {
         p.get_vector("start_rpy_rad", Eigen::Vector3d(M_PI, 0.0, 0.0),
                      "the tool's start orientation, roll-pitch-yaw (pi, 0, 0: pointing down)");
     T_base_tool_ = ggtwin::pose_from_xyz_rpy(start_xyz, start_rpy);
-    // Wrist camera (paper Sec. V-A), as robots/mico_kg2.urdf's camera_optical_frame:
-    // 80 mm above the closed fingertips, 37.4 mm to the side (+y), tilted 14 deg about
-    // x so that the optical axis leans towards the gripper axis.
-    const Eigen::Vector3d cam_xyz =
-        p.get_vector("camera_xyz_m", Eigen::Vector3d(0.0, 0.0373992004, -0.08),
-                     "the camera's position in the tool frame (as robots/mico_kg2.urdf)");
-    const Eigen::Vector3d cam_rpy =
-        p.get_vector("camera_rpy_rad", Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0),
-                     "the camera's orientation in the tool frame, roll-pitch-yaw (14 deg tilt)");
-    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(cam_xyz, cam_rpy);
+    T_tool_camera_ = ggtwin::read_T_tool_camera(p);
     max_linear_mps_ =
         p.get_double("max_linear_mps", 0.25, "the commanded tool speed is clipped to this");
     max_angular_radps_ = p.get_double("max_angular_radps", 1.5,

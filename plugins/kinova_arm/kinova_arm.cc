@@ -10,6 +10,7 @@
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
 #include "ggtwin/transforms.h"
+#include "ggtwin/wrist_camera_mount.h"
 #include "kinova_session.h"
 
 namespace {
@@ -46,14 +47,8 @@ class KinovaArm final : public ggtwin::Arm {
     const Eigen::Vector3d tool_rpy =
         p.get_vector("tool_rpy_rad", Eigen::Vector3d::Zero(),
                      "the tool frame's orientation in Kinova's end-effector frame, roll-pitch-yaw");
-    const Eigen::Vector3d camera_xyz =
-        p.get_vector("camera_xyz_m", Eigen::Vector3d(0.0, 0.0373992004, -0.08),
-                     "the wrist camera's position in the tool frame");
-    const Eigen::Vector3d camera_rpy =
-        p.get_vector("camera_rpy_rad", Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0),
-                     "the wrist camera's orientation in the tool frame, roll-pitch-yaw");
     T_ee_tool_ = ggtwin::pose_from_xyz_rpy(tool_xyz, tool_rpy);
-    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(camera_xyz, camera_rpy);
+    T_tool_camera_ = ggtwin::read_T_tool_camera(p);
     logger_ = ctx.logger;
     if (p.describing()) return;  // describe mode: the arm is not opened
     session_ = ggtwin::kinova::Session::acquire(ctx.shared, o);

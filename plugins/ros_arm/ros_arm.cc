@@ -19,6 +19,7 @@
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
 #include "ggtwin/transforms.h"
+#include "ggtwin/wrist_camera_mount.h"
 #include "kinova_msgs.h"
 #include "periodic_thread.h"
 #include "ros_node.h"
@@ -70,14 +71,8 @@ class RosArm final : public ggtwin::Arm {
     const Eigen::Vector3d tool_rpy = p.get_vector(
         "tool_rpy_rad", Eigen::Vector3d::Zero(),
         "the tool frame's orientation in the driver's tool pose frame, roll-pitch-yaw");
-    const Eigen::Vector3d camera_xyz =
-        p.get_vector("camera_xyz_m", Eigen::Vector3d(0.0, 0.0373992004, -0.08),
-                     "the wrist camera's position in the tool frame");
-    const Eigen::Vector3d camera_rpy =
-        p.get_vector("camera_rpy_rad", Eigen::Vector3d(14.0 * M_PI / 180.0, 0.0, 0.0),
-                     "the wrist camera's orientation in the tool frame, roll-pitch-yaw");
     T_ee_tool_ = ggtwin::pose_from_xyz_rpy(tool_xyz, tool_rpy);
-    T_tool_camera_ = ggtwin::pose_from_xyz_rpy(camera_xyz, camera_rpy);
+    T_tool_camera_ = ggtwin::read_T_tool_camera(p);
     if (p.describing()) return;  // describe mode: no ROS node
     if (!armed_ && ctx.logger) {
       ctx.logger->warn(
