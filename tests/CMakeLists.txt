@@ -41,12 +41,14 @@ add_test(NAME out_of_tree_plugin_builds_and_loads
                  "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin"
                  "${CMAKE_BINARY_DIR}/tests/out_of_tree")
 set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES TIMEOUT 300)
-# Simulation: world/objects/lift test, and robot (URDF, arm, gripper, FCL) suites.
-ggtwin_add_test_suite(sim_world_tests sim_world ggtwin::sim)
-ggtwin_add_test_suite(sim_robot_tests sim_robot ggtwin::sim)
-ggtwin_add_test_suite(sim_camera_tests sim_camera ggtwin::sim)
+# Simulation: world/objects/lift test, and robot (URDF, arm, gripper, FCL) suites, each
+# against the twin's libraries it tests.
+ggtwin_add_test_suite(sim_world_tests sim_world ggtwin::sim_physics)
+ggtwin_add_test_suite(sim_robot_tests sim_robot ggtwin::sim_physics ggtwin::sim_collision)
+ggtwin_add_test_suite(sim_camera_tests sim_camera ggtwin::sim_physics ggtwin::sim_render
+                      ggtwin::sim_sensors)
 # Grasp-experiment protocols: movement/kinematic-error draws, runner via the CLI.
-ggtwin_add_test_suite(grasp_protocol_tests grasp_protocols ggtwin::sim)
+ggtwin_add_test_suite(grasp_protocol_tests grasp_protocols ggtwin::sim_experiments)
 foreach(suite sim_world_tests sim_robot_tests sim_camera_tests grasp_protocol_tests)
   if(TARGET ${suite})
     target_include_directories(${suite} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
@@ -91,7 +93,7 @@ if(TARGET ggtwin_ros_common)
 endif()
 
 # Dataset generation (`ggtwin datagen`): small datasets with real physics and rendering.
-ggtwin_add_test_suite(datagen_tests datagen ggtwin::sim)
+ggtwin_add_test_suite(datagen_tests datagen ggtwin::sim_datagen)
 if(TARGET datagen_tests)
   target_include_directories(datagen_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
   target_compile_definitions(datagen_tests PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")

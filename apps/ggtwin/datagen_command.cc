@@ -1,5 +1,5 @@
 // `ggtwin datagen --out DIR [--images N] [--seed S] [--threads T] [--objects SETS] ...`:
-// a physics-labelled grasp dataset from the twin (core/sim/src/datagen/DATAGEN.md), with
+// a physics-labelled grasp dataset from the twin (core/sim/datagen/src/DATAGEN.md), with
 // a progress line on stderr and a summary (labelled grasps/s, positive rate) on stdout.
 // `ggtwin datagen --export jacquard --from DIR --out DIR2` converts a finished dataset
 // to Jacquard files instead.
@@ -161,7 +161,7 @@ void add_datagen_command(CLI::App& app, Runner& run) {
   c->add_flag("--quiet", args->quiet, "No progress lines");
   c->add_option("--camera-classes", args->camera_classes,
                 "Cameras drawn per image: sr300, d435, primesense, f200 "
-                "(core/sim/src/datagen/DATAGEN.md)")
+                "(core/sim/datagen/src/DATAGEN.md)")
       ->capture_default_str();
   c->add_flag("--no-sensor-randomisation", args->no_sensor_randomisation,
               "Every image from the simulated SR300 alone (no other cameras, cut-offs, "

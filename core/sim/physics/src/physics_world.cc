@@ -7,7 +7,7 @@
 
 namespace ggtwin::sim {
 
-PhysicsWorld::~PhysicsWorld() = default;  // key function: one typeinfo, in ggtwin_sim
+PhysicsWorld::~PhysicsWorld() = default;  // key function: one typeinfo, in ggtwin_sim_physics
 
 bool Workspace::contains(const Eigen::Vector2d& xy_m, double margin_m) const {
   const Eigen::Vector2d d = (xy_m - center_xy_m).cwiseAbs();

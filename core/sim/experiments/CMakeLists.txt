@@ -1,0 +1,9 @@
+# ggtwin::sim_experiments: the grasp-experiment protocols (src/PROTOCOLS.md), their random
+# draws (grasp_experiment), trial summaries (grasp_summary, JSON) and the grip watch.
+ggtwin_sim_library(experiments SOURCES src/grasp_experiment.cc src/grasp_job.cc
+                                       src/grasp_protocol_config.cc src/grasp_protocols.cc
+                                       src/grasp_summary.cc)
+# The FCL approach check takes the vertical tool pose of datagen (grasp_candidates.h).
+target_link_libraries(ggtwin_sim_experiments
+  PUBLIC ggtwin::core ggtwin::sim_physics nlohmann_json::nlohmann_json
+  PRIVATE ggtwin::sim_assets ggtwin::sim_collision ggtwin::sim_datagen Threads::Threads)
