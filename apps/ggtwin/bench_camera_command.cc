@@ -14,6 +14,7 @@
 
 #include "commands.h"
 #include "ggtwin/error.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/object_manifest.h"
 #include "ggtwin/sim/render_depth.h"
@@ -103,7 +104,7 @@ BackendResult time_backend(const std::string& backend, int frames, sim::BulletWo
 int run_bench_camera(const BenchCameraArgs& a) {
   const auto manifest = sim::load_object_manifest(sim::default_objects_dir() / "household.yaml");
   sim::BulletWorld world;
-  world.drop_objects(manifest.objects, a.seed);
+  sim::drop_objects(world, manifest.objects, a.seed);
   const CameraIntrinsics k = sr300_intrinsics(640, 480);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();  // optical z down, x along -y
   T.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;

@@ -14,7 +14,9 @@
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/rig.h"
 #include "ggtwin/scenario.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/bullet_world.h"
+#include "ggtwin/sim/lift_test.h"
 #include "ggtwin/sim/object_manifest.h"
 
 namespace ggtwin::cli {
@@ -79,10 +81,11 @@ GraspTrial grasp_trial(std::uint64_t seed) {
   run(0.8);
   const auto robot = world.robot("mico");
   const sim::FingerBodies fingers = sim::finger_bodies(*robot);
-  world.begin_lift_test(fingers);
+  sim::LiftTest lift;
+  lift.begin(world, fingers);
   move_to_z(0.125);
   run(0.5);
-  const sim::LiftOutcome out = world.end_lift_test(fingers);
+  const sim::LiftOutcome out = lift.end(world, fingers);
   GraspTrial g;
   g.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   g.sim_s = world.clock().now_s() - t_sim0;
@@ -94,7 +97,7 @@ GraspTrial grasp_trial(std::uint64_t seed) {
 int run_bench_sim(const BenchSimArgs& a) {
   const auto manifest = sim::load_object_manifest(sim::default_objects_dir() / "household.yaml");
   sim::BulletWorld world;
-  world.drop_objects(manifest.objects, a.seed);
+  sim::drop_objects(world, manifest.objects, a.seed);
   const double settled_at_s = world.clock().now_s();
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < a.steps; ++i) world.step();

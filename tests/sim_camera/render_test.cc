@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "camera_test_util.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/object_manifest.h"
 #include "ggtwin/sim/render_mesh.h"
 
@@ -100,7 +101,7 @@ TEST(Render, EglAndRaycastAgreeOnTheHouseholdScene) {
   GGTWIN_RENDERER_OR_SKIP(egl, "egl");
   GGTWIN_RENDERER_OR_SKIP(ray, "raycast");
   BulletWorld world;
-  world.drop_objects(load_object_manifest(default_objects_dir() / "household.yaml").objects, 5);
+  drop_objects(world, load_object_manifest(default_objects_dir() / "household.yaml").objects, 5);
   RenderMeshCache cache;
   const auto scene = collect_render_scene(world, cache);
   const CameraIntrinsics k = sr300_intrinsics(640, 480);
@@ -209,7 +210,7 @@ TEST(Tessellation, TheCacheRebuildsAReusedShapeAddress) {
 
 TEST(Render, HouseholdSceneIsLean) {
   BulletWorld world;
-  world.drop_objects(load_object_manifest(default_objects_dir() / "household.yaml").objects, 5);
+  drop_objects(world, load_object_manifest(default_objects_dir() / "household.yaml").objects, 5);
   RenderMeshCache cache;
   const auto scene = collect_render_scene(world, cache);
   EXPECT_EQ(scene.size(), 14u);  // table + 12 objects, the screwdriver as two parts

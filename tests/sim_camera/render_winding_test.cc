@@ -10,6 +10,7 @@
 #include <string>
 
 #include "camera_test_util.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/object_manifest.h"
 #include "ggtwin/sim/object_shape.h"
@@ -97,7 +98,7 @@ TEST(Winding, CullingBackFacesKeepsTheEglDepth) {
   for (const char* set : {"household.yaml", "adversarial.yaml", "viereck.yaml"}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       BulletWorld world;
-      world.drop_objects(load_object_manifest(default_objects_dir() / set).objects, seed);
+      drop_objects(world, load_object_manifest(default_objects_dir() / set).objects, seed);
       RenderMeshCache cache;
       const auto scene = collect_render_scene(world, cache);
       for (const double tilt_deg : {0.0, 20.0}) {

@@ -74,10 +74,11 @@ ggtwin::sim::LiftOutcome pinch(const PinchCase& c, const std::string& gripper) {
   const double grasp_z = descend_until_pushed(s, 2.0);
   s.rig().gripper().command_width(0.0, 20.0);
   s.run(0.8);
-  s.world().begin_lift_test(s.fingers());
+  ggtwin::sim::LiftTest lift;
+  lift.begin(s.world(), s.fingers());
   s.move_to_z(grasp_z + 0.25, 0.15);
   s.run(0.5);
-  return s.world().end_lift_test(s.fingers());
+  return lift.end(s.world(), s.fingers());
 }
 
 int pinches_held(const std::string& gripper) {

@@ -11,6 +11,7 @@
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/rig.h"
 #include "ggtwin/scenario.h"
+#include "ggtwin/sim/lift_test.h"
 #include "ggtwin/sim/physics_world.h"
 #include "test_box.h"
 
@@ -60,9 +61,7 @@ class SimRig {
     arm.stop();
     return arm.T_base_tool().translation().z();
   }
-  ggtwin::sim::FingerBodies fingers() {
-    return ggtwin::sim::finger_bodies(*world().robot("mico"));
-  }
+  ggtwin::sim::FingerBodies fingers() { return ggtwin::sim::finger_bodies(*world().robot("mico")); }
 
  private:
   ggtwin::Scenario scenario_;
@@ -75,10 +74,11 @@ inline ggtwin::sim::LiftOutcome scripted_grasp(SimRig& s, double grasp_tool_z) {
   auto& g = s.rig().gripper();
   g.command_width(0.0, 20.0);
   s.run(0.8);
-  s.world().begin_lift_test(s.fingers());
+  ggtwin::sim::LiftTest lift;
+  lift.begin(s.world(), s.fingers());
   s.move_to_z(grasp_tool_z + 0.10, 0.05);
   s.run(0.5);
-  return s.world().end_lift_test(s.fingers());
+  return lift.end(s.world(), s.fingers());
 }
 
 }  // namespace ggtwin::test

@@ -1,4 +1,6 @@
 // Box-drop placement, determinism and perturbation of the Bullet world.
+#include "ggtwin/sim/box_drop.h"
+
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
@@ -20,7 +22,7 @@ std::vector<ObjectSpec> household() {
 
 TEST(BoxDrop, HouseholdObjectsSettleInsideTheWorkspace) {
   BulletWorld world;
-  const auto ids = world.drop_objects(household(), 7);
+  const auto ids = drop_objects(world, household(), 7);
   ASSERT_EQ(ids.size(), 12u);
   for (const SimObject& o : world.objects()) {
     const Eigen::Vector3d p = o.T_base_object.translation();
@@ -36,7 +38,7 @@ TEST(BoxDrop, HouseholdObjectsSettleInsideTheWorkspace) {
 
 std::uint64_t hash_after(std::uint64_t seed, int steps) {
   BulletWorld world;
-  world.drop_objects(household(), seed);
+  drop_objects(world, household(), seed);
   for (int i = 0; i < steps; ++i) world.step();
   return world.state_hash();
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/object_manifest.h"
 
@@ -27,7 +28,7 @@ TEST(DroppedObjectsRest, ADroppedCubeLiesOnAFaceAndStaysStill) {
   const ObjectSpec die = household_object("die");  // 25 mm cube
   for (std::uint64_t seed = 0; seed < 6; ++seed) {
     BulletWorld world;
-    world.drop_objects({die}, seed);
+    drop_objects(world, {die}, seed);
     const SimObject o = world.objects().front();
     const Eigen::Isometry3d before = o.T_base_object;
     const double height_m = before.translation().z() - world.table_top_z_m();

@@ -11,6 +11,7 @@
 
 #include "ggtwin/error.h"
 #include "ggtwin/shared_data.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/mesh_hacd.h"
 #include "ggtwin/sim/object_manifest.h"
@@ -212,7 +213,7 @@ TEST(Hacd, DexNetMeshLoadsQuicklyAndSettles) {
   EXPECT_LE(shape->compound->getNumChildShapes(), 16);
   std::cout << "pawn: " << shape->compound->getNumChildShapes() << " hulls in " << s << " s\n";
   BulletWorld world;
-  ASSERT_EQ(world.drop_objects({spec}, 5).size(), 1u);
+  ASSERT_EQ(drop_objects(world, {spec}, 5).size(), 1u);
   EXPECT_TRUE(world.settle(2.0));
   const Eigen::Vector3d p = world.objects().at(0).T_base_object.translation();
   EXPECT_GT(p.z(), world.table_top_z_m() - 0.01);

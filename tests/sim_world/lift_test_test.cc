@@ -1,5 +1,7 @@
 // The lift test with two kinematic box "fingers" made here: a box squeezed between
 // them and lifted is held; fingers that close beside a thin object lift nothing.
+#include "ggtwin/sim/lift_test.h"
+
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
@@ -81,12 +83,13 @@ LiftOutcome grasp_and_lift(BulletWorld& world, double finger_offset_x_m, double 
   KinematicFingers fingers(world, Eigen::Vector3d(0.45 + finger_offset_x_m, 0.0, 0.022), 0.07);
   fingers.close_to(object_size_m - 0.003, 0.05);  // 1.5 mm squeeze on each side
   fingers.run(1.0);
-  world.begin_lift_test(fingers.bodies());
+  LiftTest lift;
+  lift.begin(world, fingers.bodies());
   fingers.lift(0.1);
   fingers.run(2.0);  // 0.2 m up
   fingers.lift(0.0);
   fingers.run(1.0);  // hold
-  return world.end_lift_test(fingers.bodies());
+  return lift.end(world, fingers.bodies());
 }
 
 TEST(LiftTest, BoxSqueezedBetweenTwoFingersAndLiftedIsHeld) {

@@ -6,6 +6,7 @@
 
 #include "ggtwin/error.h"
 #include "ggtwin/shared_data.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/mesh_io.h"
 #include "ggtwin/sim/object_manifest.h"
@@ -166,7 +167,7 @@ TEST(SharedMeshes, LoadAndSettleWhereTheSharedDataIsPresent) {
                                                 "objects" / "shared_meshes.yaml");
   ASSERT_EQ(m.objects.size(), 10u);
   BulletWorld world;
-  const auto ids = world.drop_objects(m.objects, 11);
+  const auto ids = drop_objects(world, m.objects, 11);
   ASSERT_EQ(ids.size(), m.objects.size());
   for (const SimObject& o : world.objects()) {
     const Eigen::Vector3d p = o.T_base_object.translation();

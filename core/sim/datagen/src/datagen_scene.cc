@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/datagen/procedural_objects.h"
 #include "ggtwin/transforms.h"
 
@@ -169,7 +170,7 @@ Scene make_scene(const SceneOptions& o, const BulletWorldConfig& world_config, R
   const std::uint64_t drop_seed = rng.fork();
 
   BulletWorld world(world_config);
-  const std::vector<int> ids = world.drop_objects(drawn, drop_seed);
+  const std::vector<int> ids = drop_objects(world, drawn, drop_seed);
   const std::vector<SimObject> placed = world.objects();
   std::vector<int> kept;
   for (std::size_t k = 0; k < ids.size(); ++k) {

@@ -136,14 +136,16 @@ TrialResult run_grasp_trial(BulletWorld& world, const std::vector<GripperBox>& b
   run(0.5 * opening_m / o.finger_speed_mps + o.close_extra_s,
       [](double) -> Eigen::Vector3d { return Eigen::Vector3d::Zero(); });
 
-  const LiftOutcome closed = world.end_lift_test(gripper.fingers(), o.lift_test);
+  // Who the closed fingers touch (before begin: no lift or slip).
+  LiftTest lift_test;
+  const LiftOutcome closed = lift_test.end(world, gripper.fingers(), o.lift_test);
   r.object_name = closed.object_name;
   if (closed.object_id < 0 || !(closed.touches_left || closed.touches_right)) {
     r.outcome = "no contact";
   } else if (!(closed.touches_left && closed.touches_right)) {
     r.outcome = "one finger";
   } else {
-    world.begin_lift_test(gripper.fingers());
+    lift_test.begin(world, gripper.fingers());
     const Eigen::Vector3d top = o.lift_m * up;
     run(o.lift_s, [&](double x) -> Eigen::Vector3d { return ease(x) * top; });
     const double w = 2.0 * M_PI;
@@ -155,7 +157,7 @@ TrialResult run_grasp_trial(BulletWorld& world, const std::vector<GripperBox>& b
       return top + Eigen::Vector3d(0, o.shake_amplitude_m * std::sin(w * x), 0);
     });
     run(o.hold_s, [&](double) -> Eigen::Vector3d { return top; });
-    const LiftOutcome out = world.end_lift_test(gripper.fingers(), o.lift_test);
+    const LiftOutcome out = lift_test.end(world, gripper.fingers(), o.lift_test);
     r.object_name = out.object_name.empty() ? closed.object_name : out.object_name;
     r.success = out.success;
     if (out.success)

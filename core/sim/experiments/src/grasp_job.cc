@@ -13,9 +13,11 @@
 #include "ggtwin/npy.h"
 #include "ggtwin/rig.h"
 #include "ggtwin/seed_derivation.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/datagen/grasp_candidates.h"
 #include "ggtwin/sim/grasp_collision.h"
 #include "ggtwin/sim/lift_grip_watch.h"
+#include "ggtwin/sim/lift_test.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -223,6 +225,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   Json phases = Json::array();
   bool lift_started = false, closed = false, contact_during_close = false, finished = false;
   bool moved = false, fcl_checked = false;
+  LiftTest lift_test;
   std::string gave_up;
   std::optional<DepthFrame> decision_frame;
   std::optional<ImageGrasp> decision_px;
@@ -321,7 +324,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     if (r.command.stage != stage) {
       if (r.command.stage == AttemptStage::close) closed = true;
       if (r.command.stage == AttemptStage::lift && !lift_started) {
-        world.begin_lift_test(fingers);
+        lift_test.begin(world, fingers);
         grip_watch.start(rig.arm().T_base_tool().translation().z());
         lift_started = true;
       }
@@ -346,7 +349,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   }
   AttemptState out;
   LiftOutcome lift;
-  if (lift_started) lift = world.end_lift_test(fingers);
+  if (lift_started) lift = lift_test.end(world, fingers);
   out.success = finished && gave_up.empty() && lift_started && lift.success;
   if (out.success) out.lifted_id = lift.object_id;
   std::string outcome;
@@ -485,7 +488,7 @@ std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
   world->remove_all_objects();
   std::vector<ObjectSpec> specs;
   for (std::size_t i : job.objects) specs.push_back(cfg.objects[i]);
-  world->drop_objects(specs, job.placement_seed);
+  drop_objects(*world, specs, job.placement_seed);
   const double setup_s = seconds_since(wall0);
   const Eigen::Isometry3d T_start = rig.arm().T_base_tool();
 

@@ -9,11 +9,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <random>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/box_drop.h"
 #include "ggtwin/sim/bullet_conversions.h"
-#include "ggtwin/sim/contact_scan.h"
 #include "ggtwin/sim/object_manifest.h"
 
 namespace ggtwin::sim {
@@ -44,9 +43,6 @@ struct Hasher {
     vec(T.getOrigin());
   }
 };
-
-// Uniform in [0, 1) from the generator's bits alone (the same on every standard library).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 }  // namespace
 
@@ -127,8 +123,6 @@ void BulletWorld::reset(const BulletWorldConfig& config) {
   bullet_->table = std::make_unique<btRigidBody>(ci);
   world_->addRigidBody(bullet_->table.get());
   clock_.reset();
-  lift_start_.clear();
-  lift_start_z_.clear();
 }
 
 void BulletWorld::configure(const PluginContext& ctx) {
@@ -173,7 +167,7 @@ void BulletWorld::configure(const PluginContext& ctx) {
                 {"seed of the drop's orientations and spots", "the run's seed"}));
   std::vector<ObjectSpec> specs = select_objects(p);
   reset(c);
-  if (placement == "drop" && !specs.empty()) drop_objects(specs, seed);
+  if (placement == "drop" && !specs.empty()) drop_objects(*this, specs, seed);
 }
 
 std::vector<ObjectSpec> BulletWorld::select_objects(const Params& p) {
@@ -256,6 +250,7 @@ std::vector<SimObject> BulletWorld::objects() const {
     o.no_return_fraction = b->no_return_fraction;
     if (b->parts_differ_in_return) o.part_no_return_fraction = b->shape->child_no_return_fraction;
     o.body = b->rigid.get();
+    o.bounding_radius_m = b->shape->bounding_radius_m;
     o.T_base_object = to_eigen(b->rigid->getWorldTransform() * b->shape->T_object_com.inverse());
     out.push_back(o);
   }
@@ -312,8 +307,6 @@ void BulletWorld::remove_object(int id) {
   if (it == bodies_.end()) throw InputError("no object with id " + std::to_string(id));
   world_->removeRigidBody(it->second->rigid.get());
   bodies_.erase(it);
-  lift_start_.erase(id);
-  lift_start_z_.erase(id);
 }
 
 void BulletWorld::remove_all_objects() {
@@ -340,9 +333,9 @@ void BulletWorld::perturb_object(int id, const Eigen::Vector3d& translation_m,
       b.rigid->getBroadphaseHandle(), world_->getDispatcher());
 }
 
-void BulletWorld::add_fence() {
+void BulletWorld::add_fence(double height_m) {
   const Workspace& w = config_.workspace;
-  const double t = 0.02, h = config_.fence_height_m;
+  const double t = 0.02, h = height_m;
   const double z = config_.table_top_z_m + 0.5 * h;
   const Eigen::Vector2d half = 0.5 * w.size_xy_m;
   struct Wall {
@@ -374,68 +367,7 @@ void BulletWorld::remove_fence() {
   bullet_->fence_shapes.clear();
 }
 
-std::vector<int> BulletWorld::drop_objects(const std::vector<ObjectSpec>& specs,
-                                           std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<int> ids;
-  add_fence();
-  const Workspace& w = config_.workspace;
-  const int steps_between =
-      std::max(1, static_cast<int>(std::lround(config_.drop_interval_s / config_.step_s)));
-  for (const ObjectSpec& spec : specs) {
-    // Random orientation (Shoemake's uniform quaternion) and position over the box.
-    const double u1 = uniform01(rng), u2 = uniform01(rng), u3 = uniform01(rng);
-    const Eigen::Quaterniond q(
-        std::sqrt(u1) * std::cos(2 * M_PI * u3), std::sqrt(1 - u1) * std::sin(2 * M_PI * u2),
-        std::sqrt(1 - u1) * std::cos(2 * M_PI * u2), std::sqrt(u1) * std::sin(2 * M_PI * u3));
-    const int id = add_object(spec, Eigen::Isometry3d::Identity());
-    const double r = bodies_.at(id)->shape->bounding_radius_m;
-    const Eigen::Vector2d xy = least_crowded_spot(id, ids, rng);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = q.normalized().toRotationMatrix();
-    T.translation() =
-        Eigen::Vector3d(xy.x(), xy.y(), config_.table_top_z_m + config_.drop_height_m + r);
-    perturb_object(id, T.translation(), Eigen::AngleAxisd(T.linear()));
-    ids.push_back(id);
-    for (int i = 0; i < steps_between; ++i) step();
-  }
-  settle(config_.settle_max_s);
-  remove_fence();
-  settle(config_.settle_max_s);
-  // What rolled out of the workspace once the fence went is put back in it, as the
-  // experimenter would (the paper empties the box into the workspace).
-  for (int round = 0; round < 3; ++round) {
-    bool moved = false;
-    for (int id : ids) {
-      const Body& b = *bodies_.at(id);
-      const btVector3 o = b.rigid->getWorldTransform().getOrigin();
-      if (w.contains(Eigen::Vector2d(o.x(), o.y()), -0.01)) continue;
-      // Set down as it lay (or fell off the table), turned about the vertical, where
-      // the others leave most room and on whatever is under it there: released into
-      // another body it is thrown out of it and sets the pile going again.
-      std::vector<int> others;
-      for (int other : ids)
-        if (other != id) others.push_back(other);
-      const Eigen::Vector2d xy = least_crowded_spot(id, others, rng);
-      const double yaw = 2 * M_PI * uniform01(rng);
-      double floor_z_m = config_.table_top_z_m;
-      for (int other : others) {
-        const Body& ob = *bodies_.at(other);
-        const btVector3 c = ob.rigid->getWorldTransform().getOrigin();
-        if ((xy - Eigen::Vector2d(c.x(), c.y())).norm() <
-            b.shape->bounding_radius_m + ob.shape->bounding_radius_m)
-          floor_z_m = std::max(floor_z_m, world_z_range_m(ob).y());
-      }
-      const double dz_m = floor_z_m + 0.002 - world_z_range_m(b).x();
-      perturb_object(id, Eigen::Vector3d(xy.x() - o.x(), xy.y() - o.y(), dz_m),
-                     Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-      moved = true;
-    }
-    if (!moved) break;
-    settle(config_.settle_max_s);
-  }
-  return ids;
-}
+Eigen::Vector2d BulletWorld::object_z_range_m(int id) const { return world_z_range_m(body(id)); }
 
 Eigen::Vector2d BulletWorld::world_z_range_m(const Body& b) const {
   // Child by child, from each convex part's support points: the compound's own box is
@@ -464,35 +396,6 @@ Eigen::Vector2d BulletWorld::world_z_range_m(const Body& b) const {
   return {lo_z, hi_z};
 }
 
-Eigen::Vector2d BulletWorld::least_crowded_spot(int id, const std::vector<int>& others,
-                                                std::mt19937_64& rng) const {
-  // Best of 16 random spots in the workspace: the one where the footprints (circles)
-  // overlap those of `others` the least, so a box empties into a spread, not a tower.
-  const Workspace& w = config_.workspace;
-  const double r = bodies_.at(id)->shape->bounding_radius_m;
-  const Eigen::Vector2d half_range_m =
-      (0.5 * w.size_xy_m - Eigen::Vector2d::Constant(0.6 * r)).cwiseMax(0.0);
-  Eigen::Vector2d best_xy = w.center_xy_m;
-  double best = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 16; ++k) {
-    const double ux = uniform01(rng), uy = uniform01(rng);
-    const Eigen::Vector2d c(w.center_xy_m.x() + (2 * ux - 1) * half_range_m.x(),
-                            w.center_xy_m.y() + (2 * uy - 1) * half_range_m.y());
-    double overlap = 0.0;
-    for (int other : others) {
-      const Body& b = *bodies_.at(other);
-      const btVector3 o = b.rigid->getWorldTransform().getOrigin();
-      const double d = (c - Eigen::Vector2d(o.x(), o.y())).norm();
-      overlap += std::max(0.0, 0.6 * (r + b.shape->bounding_radius_m) - d);
-    }
-    if (overlap < best) {
-      best = overlap;
-      best_xy = c;
-    }
-  }
-  return best_xy;
-}
-
 bool BulletWorld::at_rest() const {
   for (const auto& [id, b] : bodies_) {
     const btRigidBody& rb = *b->rigid;
@@ -517,97 +420,6 @@ bool BulletWorld::settle(double max_s) {
     if (still >= hold_steps) return true;
   }
   return at_rest();
-}
-
-void BulletWorld::begin_lift_test(const FingerBodies& fingers) {
-  lift_start_.clear();
-  lift_start_z_.clear();
-  if (fingers.left.empty()) throw InputError("lift test: no left finger bodies");
-  const btTransform T_finger = fingers.left.front()->getWorldTransform();
-  for (const auto& [id, b] : bodies_) {
-    lift_start_[id] = T_finger.inverse() * b->rigid->getWorldTransform();
-    lift_start_z_[id] = static_cast<double>(b->rigid->getWorldTransform().getOrigin().z());
-  }
-}
-
-LiftOutcome BulletWorld::end_lift_test(const FingerBodies& fingers,
-                                       const LiftTestOptions& options) const {
-  if (fingers.left.empty() || fingers.right.empty())
-    throw InputError("lift test: both fingers need at least one body");
-  struct Touch {
-    bool left = false, right = false, table = false;
-    double force_left = 0, force_right = 0;
-  };
-  std::map<int, Touch> touch;
-  const auto thresh = s(options.contact_distance_m);
-  btDispatcher& d = *world_->getDispatcher();
-  std::vector<const btCollisionObject*> both = fingers.left;
-  both.insert(both.end(), fingers.right.begin(), fingers.right.end());
-  auto left = [&fingers](const btCollisionObject* o) {
-    return std::find(fingers.left.begin(), fingers.left.end(), o) != fingers.left.end();
-  };
-  for_each_outside_contact(d, both, nullptr, [&](const OutsideContact& c) {
-    const int id = object_id_of(c.other);
-    if (id < 0 || c.point->getDistance() > thresh) return;
-    Touch& t = touch[id];
-    const double force_n = static_cast<double>(c.point->getAppliedImpulse()) / config_.step_s;
-    if (left(c.ours)) {
-      t.left = true;
-      t.force_left += force_n;
-    } else {
-      t.right = true;
-      t.force_right += force_n;
-    }
-  });
-  for_each_outside_contact(d, {bullet_->table.get()}, nullptr, [&](const OutsideContact& c) {
-    const int id = object_id_of(c.other);
-    if (id >= 0 && c.point->getDistance() <= thresh) touch[id].table = true;
-  });
-  // Judge the object held by both fingers (largest grip), else one touching a finger.
-  int chosen = -1;
-  double best = -1;
-  for (const auto& [id, t] : touch) {
-    const double score = (t.left && t.right ? 1e9 : 0.0) + ((t.left || t.right) ? 1e6 : -1e12) +
-                         t.force_left + t.force_right;
-    if ((t.left || t.right) && score > best) {
-      best = score;
-      chosen = id;
-    }
-  }
-  LiftOutcome out;
-  if (chosen < 0) {
-    out.reason = "no object touches the fingers";
-    return out;
-  }
-  const Body& b = *bodies_.at(chosen);
-  const Touch& t = touch.at(chosen);
-  out.object_id = chosen;
-  out.object_name = b.name;
-  out.touches_left = t.left;
-  out.touches_right = t.right;
-  out.touches_table = t.table;
-  out.force_left_n = t.force_left;
-  out.force_right_n = t.force_right;
-  out.height_m = world_z_range_m(b).x() - config_.table_top_z_m;
-  const btTransform& T_now = b.rigid->getWorldTransform();
-  if (const auto it = lift_start_.find(chosen); it != lift_start_.end()) {
-    const btTransform T_fo = fingers.left.front()->getWorldTransform().inverse() * T_now;
-    out.slip_m = static_cast<double>((T_fo.getOrigin() - it->second.getOrigin()).length());
-    out.lift_m = static_cast<double>(T_now.getOrigin().z()) - lift_start_z_.at(chosen);
-  }
-  if (!(t.left && t.right)) {
-    out.reason = "object not held between both fingers";
-  } else if (t.table) {
-    out.reason = "object touches the table";
-  } else if (out.height_m < options.min_height_m) {
-    out.reason = "object not lifted off the table";
-  } else if (out.slip_m > options.max_slip_m) {
-    out.reason = "object slipped in the fingers";
-  } else {
-    out.success = true;
-    out.reason = "held";
-  }
-  return out;
 }
 
 std::uint64_t BulletWorld::state_hash() const {

@@ -1,6 +1,7 @@
 // The Bullet implementation of PhysicsWorld: a btMultiBodyDynamicsWorld with a static
 // table, gravity, a fixed step and solver settings tuned for grasping (see
-// plugins/sim_world/NOTES.md), object loading from manifests and box-drop placement.
+// plugins/sim_world/NOTES.md), object loading from manifests and box-drop placement
+// (box_drop.h).
 // The "sim_world" plugin is this class; tests and `ggtwin bench sim` use it directly.
 #pragma once
 
@@ -8,7 +9,6 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -34,11 +34,7 @@ struct BulletWorldConfig {
   Eigen::Vector2d table_center_xy_m{0.45, 0.0};
   double table_friction = 0.7;
   Workspace workspace;
-  double drop_height_m = 0.03;   // release height of a dropped object's lowest point
-  double drop_interval_s = 0.2;  // simulated time between two releases
-  double settle_max_s = 4.0;     // longest wait for a drop to come to rest, per stage
-  double rest_hold_s = 0.5;      // at rest this long on end counts as settled
-  double fence_height_m = 0.20;
+  double rest_hold_s = 0.5;  // at rest this long on end counts as settled
 };
 
 class BulletWorld : public PhysicsWorld {
@@ -80,11 +76,10 @@ class BulletWorld : public PhysicsWorld {
   void remove_all_objects() override;
   void perturb_object(int id, const Eigen::Vector3d& translation_m,
                       const Eigen::AngleAxisd& rotation) override;
-  std::vector<int> drop_objects(const std::vector<ObjectSpec>& specs, std::uint64_t seed) override;
+  [[nodiscard]] Eigen::Vector2d object_z_range_m(int id) const override;
   bool settle(double max_s) override;
-  void begin_lift_test(const FingerBodies& fingers) override;
-  [[nodiscard]] LiftOutcome end_lift_test(const FingerBodies& fingers,
-                                          const LiftTestOptions& options = {}) const override;
+  void add_fence(double height_m) override;
+  void remove_fence() override;
   [[nodiscard]] std::uint64_t state_hash() const override;
 
   // The objects a plugin's parameters select (object_sets, manifests, objects).
@@ -102,11 +97,6 @@ class BulletWorld : public PhysicsWorld {
   [[nodiscard]] bool at_rest() const;
   // Lowest and highest z of the body's collision shapes (m, with their margins).
   [[nodiscard]] Eigen::Vector2d world_z_range_m(const Body& b) const;
-  // Where in the workspace to put object `id` so that it overlaps `others` the least.
-  [[nodiscard]] Eigen::Vector2d least_crowded_spot(int id, const std::vector<int>& others,
-                                                   std::mt19937_64& rng) const;
-  void add_fence();
-  void remove_fence();
 
   BulletWorldConfig config_;
   SimClock clock_;
@@ -114,8 +104,6 @@ class BulletWorld : public PhysicsWorld {
   btMultiBodyDynamicsWorld* world_ = nullptr;
   std::map<int, std::unique_ptr<Body>> bodies_;  // by id: ordered, deterministic
   std::vector<Participant> participants_;        // stepped in registration order
-  std::map<int, btTransform> lift_start_;        // object id -> T_leftfinger_object
-  std::map<int, double> lift_start_z_;
   int next_object_id_ = 1;
   int next_participant_id_ = 1;
 };

@@ -38,6 +38,7 @@ struct SimObject {
   // part is as no_return_fraction says).
   std::vector<double> part_no_return_fraction;
   const btCollisionObject* body = nullptr;  // its Bullet body (a btRigidBody)
+  double bounding_radius_m = 0.0;           // of its shape, about the object origin
 };
 
 // The rectangle objects are placed in, on the table top (base frame, metres).
@@ -54,28 +55,8 @@ struct FingerBodies {
   std::vector<const btCollisionObject*> right;
 };
 
-struct LiftTestOptions {
-  double min_height_m = 0.02;         // lowest point of the object above the table top
-  double contact_distance_m = 0.002;  // a contact point this close counts as touching
-  double max_slip_m = 0.05;           // more slip than this (in the finger frame) fails
-};
-
-// The lift test's verdict and the physical quantities behind it.
-struct LiftOutcome {
-  bool success = false;
-  std::string reason;  // "held", or why not, e.g. "object touches the table"
-  int object_id = -1;  // the object the test judged (-1: none near the fingers)
-  std::string object_name;
-  bool touches_left = false, touches_right = false, touches_table = false;
-  double force_left_n = 0.0;  // normal contact force finger -> object, last step
-  double force_right_n = 0.0;
-  double height_m = 0.0;  // lowest AABB point of the object above the table top
-  double lift_m = 0.0;    // rise of the object's origin since begin_lift_test
-  double slip_m = 0.0;    // motion of the object in the left finger's frame since begin
-};
-
 // The fingers of a robot's hand, as the gripper plugin that drives them registers them:
-// the protocols' lift test and FCL check use the same joints (and their links).
+// the protocols' lift test (lift_test.h) and FCL check use the same joints (and links).
 struct RobotHand {
   std::string left_finger_joint;
   std::string right_finger_joint;
@@ -106,26 +87,16 @@ class PhysicsWorld : public World {
   // protocols' perturbation. Unknown id -> InputError.
   virtual void perturb_object(int id, const Eigen::Vector3d& translation_m,
                               const Eigen::AngleAxisd& rotation) = 0;
-  // "Shaken in a box and emptied" (paper Sec. V-B): drops `specs` one after another
-  // from random poses above the workspace (random with `seed` only), lets them settle
-  // inside a temporary fence around the workspace, removes the fence and settles
-  // again. Advances simulated time (and calls participants). Returns the new ids.
-  virtual std::vector<int> drop_objects(const std::vector<ObjectSpec>& specs,
-                                        std::uint64_t seed) = 0;
+  // Lowest and highest z of object `id`'s collision shapes (m, with their margins), from
+  // its convex parts' support points. Unknown id -> InputError.
+  [[nodiscard]] virtual Eigen::Vector2d object_z_range_m(int id) const = 0;
   // Steps until every object is at rest (speed < 5 mm/s, < 0.05 rad/s) or max_s passes;
   // returns whether it settled.
   virtual bool settle(double max_s) = 0;
-
-  // --- lift test (close, begin, lift + hold, end) ---
-  // Call once the fingers have closed on the object, before lifting: remembers every
-  // object's pose in the left finger's frame (for slip) and its height (for lift).
-  virtual void begin_lift_test(const FingerBodies& fingers) = 0;
-  // Call after lifting to the start height and the hold time. Judges the object in
-  // contact with both fingers (else the one touching a finger, else -1): success when
-  // it touches both fingers, not the table, is min_height_m above the table top and
-  // slipped at most max_slip_m. Without begin_lift_test, lift_m and slip_m are 0.
-  [[nodiscard]] virtual LiftOutcome end_lift_test(const FingerBodies& fingers,
-                                                  const LiftTestOptions& options = {}) const = 0;
+  // A temporary fence: four static walls height_m tall on the table top just outside
+  // the workspace (the box of the box drop, box_drop.h), until remove_fence().
+  virtual void add_fence(double height_m) = 0;
+  virtual void remove_fence() = 0;
 
   // A hash of every body's pose and velocity and every multibody's joint state, bit
   // for bit (determinism checks), FNV-1a over the raw floating-point bytes.

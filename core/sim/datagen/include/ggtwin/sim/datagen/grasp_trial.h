@@ -14,6 +14,7 @@
 #include "ggtwin/gripper_geometry.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/grasp_collision.h"
+#include "ggtwin/sim/lift_test.h"
 
 namespace ggtwin::sim::datagen {
 
