@@ -1,6 +1,6 @@
 // `ggtwin run SCENARIO.yaml [--out DIR] [--seed S] [--trials N] [--threads T]
-// [--objects LIST]`: validates and runs a scenario, or each member of a suite file
-// (a YAML map with `suite:`, e.g. apps/scenarios/paper.yaml) into DIR/<member>/.
+// [--objects LIST] [--record failed|all|none]`: validates and runs a scenario, or each member of a
+// suite file (a YAML map with `suite:`, e.g. apps/scenarios/paper.yaml) into DIR/<member>/.
 #include <iostream>
 
 #include "commands.h"
@@ -20,6 +20,7 @@ struct RunArgs {
   std::optional<std::int64_t> trials;
   int threads = 0;
   std::string objects;
+  std::string record = "failed";
 };
 
 std::vector<std::string> split_names(const std::string& list) {
@@ -49,6 +50,9 @@ void add_run_command(CLI::App& app, Runner& run) {
   cmd->add_option("--threads", args->threads, "Attempts run in parallel (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--objects", args->objects, "Comma-separated object names to keep");
+  cmd->add_option("--record", args->record,
+                  "Per-cycle evidence for `ggtwin analyze` (DIR/evidence/): failed, all or none")
+      ->check(CLI::IsMember({"failed", "all", "none"}));
   cmd->callback([&run, args] {
     run = [args] {
       RunOptions options;
@@ -58,6 +62,9 @@ void add_run_command(CLI::App& app, Runner& run) {
       options.trials = args->trials;
       options.threads = args->threads;
       options.objects = split_names(args->objects);
+      options.evidence = args->record == "all"    ? EvidenceRecording::all
+                         : args->record == "none" ? EvidenceRecording::none
+                                                  : EvidenceRecording::failed;
       if (is_suite_file(args->scenario)) {
         const Suite suite = load_suite(args->scenario);
         return run_suite(suite, PluginRegistry::discover(), options, std::cout);

@@ -42,6 +42,7 @@ CycleReport ControlLoop::cycle() {
     r.frame->T_base_camera.translation() += believed_minus_real_m_;
     try {
       r.detection = rig_.detector().detect(*r.frame);
+      if (detection_hook_) detection_hook_(*r.detection);
     } catch (const InputError& e) {
       r.detection_error = e.what();
     }
@@ -57,6 +58,7 @@ CycleReport ControlLoop::cycle() {
   obs.detection = r.detection ? &*r.detection : nullptr;
   r.command = rig_.controller().update(obs);
   wants_frames_ = r.command.wants_frames;
+  if (command_hook_) command_hook_(r.command);
 
   // The simulated kinematic error distorts the command as a miscalibrated arm would;
   // safety limits come after it, as the last word before the arm.

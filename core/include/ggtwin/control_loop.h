@@ -3,8 +3,10 @@
 // grab, detect on a new frame, ask the controller, send its command.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "ggtwin/controller.h"
 #include "ggtwin/rig.h"
@@ -46,6 +48,15 @@ class ControlLoop {
     feedback_ = feedback;
     believed_minus_real_m_.setZero();
   }
+  // Hooks for experiments that change one factor of an attempt: `detection` sees each
+  // detection before the controller does, `command` each command before the kinematic
+  // error and the safety limits. Empty (the default): none.
+  void set_detection_hook(std::function<void(Detection&)> hook) {
+    detection_hook_ = std::move(hook);
+  }
+  void set_command_hook(std::function<void(ControlCommand&)> hook) {
+    command_hook_ = std::move(hook);
+  }
   // The scenario's safety limits, applied to every twist before it reaches the arm.
   [[nodiscard]] SafetyLimits& safety() { return safety_; }
 
@@ -59,6 +70,8 @@ class ControlLoop {
   Eigen::Matrix3d I_plus_C_ = Eigen::Matrix3d::Identity();
   PoseFeedback feedback_ = PoseFeedback::measured;
   Eigen::Vector3d believed_minus_real_m_ = Eigen::Vector3d::Zero();  // `commanded` only
+  std::function<void(Detection&)> detection_hook_;
+  std::function<void(ControlCommand&)> command_hook_;
 };
 
 }  // namespace ggtwin

@@ -18,12 +18,37 @@ namespace ggtwin {
 
 class PluginRegistry;
 
+// Which attempts keep their per-cycle evidence (DIR/evidence/, for `ggtwin analyze`).
+enum class EvidenceRecording { none, failed, all };
+
+// One factor of an attempt changed, for replays that ask what would have saved it
+// (`ggtwin analyze --what-if`). The defaults change nothing.
+struct WhatIf {
+  double friction_scale = 1.0;  // the objects' friction, from when the fingers start to close
+  double force_scale = 1.0;     // the closing force the controller asks of the gripper
+  double speed_scale = 1.0;     // every twist the controller commands
+  double offset_x_m = 0.0;      // every detected grasp moved in the base frame
+  double offset_y_m = 0.0;
+  double angle_rad = 0.0;  // every detected grasp turned about base z
+  double depth_m = 0.0;    // every detected grasp taken this much deeper
+  [[nodiscard]] bool neutral() const {
+    return friction_scale == 1.0 && force_scale == 1.0 && speed_scale == 1.0 && offset_x_m == 0.0 &&
+           offset_y_m == 0.0 && angle_rad == 0.0 && depth_m == 0.0;
+  }
+};
+
 struct RunOptions {
   std::filesystem::path out_dir;  // empty: results only printed
   std::optional<std::uint64_t> seed;
   std::optional<std::int64_t> trials;  // attempts per object (runs for clutter)
   int threads = 0;                     // parallel attempts; 0: one per core
   std::vector<std::string> objects;    // restrict the object set to these names
+  EvidenceRecording evidence = EvidenceRecording::failed;
+  // Replays: run only this job (as planned for the whole run), its attempt
+  // `what_if_attempt` changed by `what_if`, and stop the job after that attempt.
+  std::optional<std::int64_t> only_job;
+  int what_if_attempt = 0;
+  WhatIf what_if;
 };
 
 struct RunContext {

@@ -340,6 +340,15 @@ void BulletWorld::perturb_object(int id, const Eigen::Vector3d& translation_m,
       b.rigid->getBroadphaseHandle(), world_->getDispatcher());
 }
 
+void BulletWorld::scale_object_friction(int id, double factor) {
+  const Body& b = body(id);
+  const auto k = s(factor);
+  b.rigid->setFriction(b.rigid->getFriction() * k);
+  b.rigid->setRollingFriction(b.rigid->getRollingFriction() * k);
+  b.rigid->setSpinningFriction(b.rigid->getSpinningFriction() * k);
+  b.rigid->activate(true);
+}
+
 void BulletWorld::add_fence() {
   const Workspace& w = config_.workspace;
   const double t = 0.02, h = config_.fence_height_m;

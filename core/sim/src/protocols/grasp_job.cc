@@ -7,6 +7,8 @@
 #include <map>
 #include <numbers>
 
+#include "attempt_evidence.h"
+#include "ggtwin/atomic_file.h"
 #include "ggtwin/control_loop.h"
 #include "ggtwin/error.h"
 #include "ggtwin/grasp_servo.h"
@@ -136,6 +138,37 @@ void return_to_start(Rig& rig, PhysicsWorld& world, const Eigen::Isometry3d& T_s
   world.settle(1.0);
 }
 
+// The replay's change to the detections (the grasp moved, turned, deepened) and to the
+// controller's commands (its speed, its closing force); friction is the job's to change.
+void apply_what_if(const WhatIf& w, ControlLoop& loop) {
+  if (w.offset_x_m != 0.0 || w.offset_y_m != 0.0 || w.angle_rad != 0.0 || w.depth_m != 0.0) {
+    loop.set_detection_hook([w](Detection& d) {
+      for (WorldGrasp& g : d.world_grasps) {
+        g.position_m += Eigen::Vector3d(w.offset_x_m, w.offset_y_m, -w.depth_m);
+        g.angle_rad = wrap_grasp_angle(g.angle_rad + w.angle_rad);
+      }
+    });
+  }
+  if (w.speed_scale != 1.0 || w.force_scale != 1.0) {
+    loop.set_command_hook([w](ControlCommand& c) {
+      c.v_base_tool.linear_mps *= w.speed_scale;
+      c.v_base_tool.angular_radps *= w.speed_scale;
+      if (c.gripper == GripperCommandKind::width) c.gripper_force_limit_n *= w.force_scale;
+    });
+  }
+}
+
+Json what_if_json(const WhatIf& w) {
+  Json j = Json::object();
+  if (w.friction_scale != 1.0) j["friction_scale"] = w.friction_scale;
+  if (w.force_scale != 1.0) j["force_scale"] = w.force_scale;
+  if (w.speed_scale != 1.0) j["speed_scale"] = w.speed_scale;
+  if (w.offset_x_m != 0.0 || w.offset_y_m != 0.0) j["offset_xy_m"] = {w.offset_x_m, w.offset_y_m};
+  if (w.angle_rad != 0.0) j["angle_rad"] = w.angle_rad;
+  if (w.depth_m != 0.0) j["depth_m"] = w.depth_m;
+  return j;
+}
+
 struct AttemptState {
   Json record;
   bool success = false;
@@ -190,6 +223,9 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
 
   rig.controller().begin_attempt(seed);
   ControlLoop loop(rig, cfg.control_rate_hz);
+  const bool what_if =
+      ctx.what_if != nullptr && !ctx.what_if->neutral() && attempt_in_job == ctx.what_if_attempt;
+  if (what_if) apply_what_if(*ctx.what_if, loop);
   if (job.sigma > 0.0) {
     const Eigen::Matrix3d M = sample_kinematic_error(
         job.sigma, derive_seed(job.error_seed, static_cast<std::uint64_t>(attempt_in_job)));
@@ -215,6 +251,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   }
 
   const double t0 = world.clock().now_s();
+  std::optional<AttemptEvidence> evidence;
+  if (ctx.evidence != EvidenceRecording::none) evidence.emplace(world, fingers, t0);
   int frames = 0, detections = 0, unusable = 0;
   double detect_ms = 0.0;
   std::map<std::string, double> detect_stage_ms;  // summed over the attempt's detections
@@ -282,6 +320,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
       }
     }
     if (r.command.target) target = r.command.target;
+    if (evidence)
+      evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command, target);
     // The target is final once the controller stops looking: check its approach then,
     // before the gripper has touched anything.
     if (!fcl_checked && target && !r.command.wants_frames && r.command.gave_up_reason.empty()) {
@@ -306,6 +346,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
                              {"travelled_m", c.travelled_m}};
       if (c.collides)
         hints.push_back("FCL collision on approach: " + c.part + " with " + c.object_name);
+      rec["grasp_site"] = to_json(probe_grasp_site(world, target->position_m, target->angle_rad,
+                                                   opening, hand.finger_width_m));
     }
     if (r.command.phase != phase) {
       phase = r.command.phase;
@@ -319,10 +361,16 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
                         {"objects_xyz_m", objects_xyz(world)}});
     }
     if (r.command.stage != stage) {
-      if (r.command.stage == AttemptStage::close) closed = true;
+      if (r.command.stage == AttemptStage::close) {
+        if (what_if && !closed && ctx.what_if->friction_scale != 1.0)
+          for (const SimObject& o : world.objects())
+            world.scale_object_friction(o.id, ctx.what_if->friction_scale);
+        closed = true;
+      }
       if (r.command.stage == AttemptStage::lift && !lift_started) {
         world.begin_lift_test(fingers);
         grip_watch.start(rig.arm().T_base_tool().translation().z());
+        if (evidence) evidence->start_lift(world);
         lift_started = true;
       }
       stage = r.command.stage;
@@ -340,8 +388,10 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   if (finished && gave_up.empty() && lift_started) {
     const double t_hold = world.clock().now_s() + cfg.lift_hold_s;
     while (world.clock().now_s() < t_hold) {
-      loop.cycle();
+      const CycleReport r = loop.cycle();
       watch_grip();
+      if (evidence)
+        evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command, target);
     }
   }
   AttemptState out;
@@ -426,6 +476,15 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     write_npy(ctx.frames_dir / name, {d.height, d.width}, d.depth_m.data());
     rec["frame_file"] = "frames/" + name;
   }
+  if (what_if) rec["what_if"] = what_if_json(*ctx.what_if);
+  const bool keep_evidence = ctx.evidence == EvidenceRecording::all ||
+                             (ctx.evidence == EvidenceRecording::failed && !out.success);
+  if (evidence && keep_evidence && !ctx.evidence_dir.empty()) {
+    const std::string name =
+        "job" + std::to_string(job.index) + "_" + std::to_string(attempt_in_job) + ".json";
+    write_text_atomically(ctx.evidence_dir / name, evidence->to_json().dump() + "\n");
+    rec["evidence_file"] = "evidence/" + name;
+  }
   rec["timing"] = {{"attempt_wall_s", seconds_since(wall0)},
                    {"detect_ms_total", detect_ms},
                    {"detect_ms_by_stage", detect_stage_ms}};
@@ -495,7 +554,7 @@ std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
   for (int k = 0;; ++k) {
     AttemptState a = run_attempt(ctx, job, rig, *world, *robot, hand, k);
     records.push_back(std::move(a.record));
-    if (!cfg.clutter()) break;
+    if (!cfg.clutter() || (ctx.stop_after_what_if && k >= ctx.what_if_attempt)) break;
     if (a.success && a.lifted_id >= 0) {
       world->remove_object(a.lifted_id);
       failures_in_row = 0;

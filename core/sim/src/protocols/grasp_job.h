@@ -18,6 +18,13 @@ struct JobContext {
   const Scenario& scenario;
   const PluginRegistry& registry;
   std::filesystem::path frames_dir;  // failed attempts' depth frames; empty: not saved
+  EvidenceRecording evidence = EvidenceRecording::none;
+  std::filesystem::path evidence_dir;  // where kept evidence goes; empty: not written
+  // A replay's change (null: none) to attempt `what_if_attempt` of the job, and
+  // whether the job stops after that attempt.
+  const WhatIf* what_if = nullptr;
+  int what_if_attempt = 0;
+  bool stop_after_what_if = false;
 };
 
 std::vector<nlohmann::json> run_grasp_job(const JobContext& context, const GraspJob& job);

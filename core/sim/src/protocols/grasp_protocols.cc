@@ -82,7 +82,10 @@ class GraspProtocol final : public Protocol {
 
     // One job's rig built and checked before anything is written: a configuration no
     // job can run leaves no output behind.
-    if (!jobs.empty()) check_grasp_job_setup({cfg, ctx.scenario, ctx.registry, {}}, jobs.front());
+    if (!jobs.empty())
+      check_grasp_job_setup(
+          {cfg, ctx.scenario, ctx.registry, {}, EvidenceRecording::none, {}, nullptr, 0, false},
+          jobs.front());
 
     std::unique_ptr<TrialLog> log;
     std::map<std::int64_t, std::vector<std::string>> resumed;
@@ -90,12 +93,18 @@ class GraspProtocol final : public Protocol {
       std::filesystem::create_directories(dir);
       check_or_write_identity(dir, run_identity(cfg, ctx.scenario, ctx.seed, jobs.size()));
       if (cfg.save_failure_frames) std::filesystem::create_directories(dir / "frames");
+      if (ctx.options.evidence != EvidenceRecording::none)
+        std::filesystem::create_directories(dir / "evidence");
       log = std::make_unique<TrialLog>(dir / "trials.jsonl");
       resumed = log->resumed();
     }
+    const auto& only = ctx.options.only_job;
+    if (only && (*only < 0 || *only >= static_cast<std::int64_t>(jobs.size())))
+      throw InputError("job " + std::to_string(*only) + " is not in the run (it has " +
+                       std::to_string(jobs.size()) + " jobs)");
     std::vector<const GraspJob*> todo;
     for (const auto& j : jobs)
-      if (!resumed.count(j.index)) todo.push_back(&j);
+      if (!resumed.count(j.index) && (!only || j.index == *only)) todo.push_back(&j);
 
     int threads = ctx.options.threads > 0
                       ? ctx.options.threads
@@ -113,8 +122,23 @@ class GraspProtocol final : public Protocol {
     ctx.out << ", " << threads << " thread(s)\n";
 
     JobContext jc{
-        cfg, ctx.scenario, ctx.registry,
-        (!dir.empty() && cfg.save_failure_frames) ? dir / "frames" : std::filesystem::path{}};
+        cfg,
+        ctx.scenario,
+        ctx.registry,
+        (!dir.empty() && cfg.save_failure_frames) ? dir / "frames" : std::filesystem::path{},
+        EvidenceRecording::none,
+        {},
+        nullptr,
+        0,
+        false};
+    jc.evidence = ctx.options.evidence;
+    if (!dir.empty() && ctx.options.evidence != EvidenceRecording::none)
+      jc.evidence_dir = dir / "evidence";
+    if (only) {
+      jc.what_if = &ctx.options.what_if;
+      jc.what_if_attempt = ctx.options.what_if_attempt;
+      jc.stop_after_what_if = true;
+    }
     std::vector<std::optional<std::vector<Json>>> results(todo.size());
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};

@@ -80,6 +80,7 @@ class BulletWorld : public PhysicsWorld {
   void remove_all_objects() override;
   void perturb_object(int id, const Eigen::Vector3d& translation_m,
                       const Eigen::AngleAxisd& rotation) override;
+  void scale_object_friction(int id, double factor) override;
   std::vector<int> drop_objects(const std::vector<ObjectSpec>& specs, std::uint64_t seed) override;
   bool settle(double max_s) override;
   void begin_lift_test(const FingerBodies& fingers) override;

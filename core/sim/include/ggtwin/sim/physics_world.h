@@ -106,6 +106,9 @@ class PhysicsWorld : public World {
   // protocols' perturbation. Unknown id -> InputError.
   virtual void perturb_object(int id, const Eigen::Vector3d& translation_m,
                               const Eigen::AngleAxisd& rotation) = 0;
+  // Multiplies object `id`'s friction (sliding, rolling, spinning) by `factor`: a
+  // replay's question whether more grip would have held. Unknown id -> InputError.
+  virtual void scale_object_friction(int id, double factor) = 0;
   // "Shaken in a box and emptied" (paper Sec. V-B): drops `specs` one after another
   // from random poses above the workspace (random with `seed` only), lets them settle
   // inside a temporary fence around the workspace, removes the fence and settles
