@@ -25,5 +25,7 @@ void add_eval_command(CLI::App& app, Runner& run);
 // `ggtwin compare`: two runs, a run and the paper, or policy rankings.
 void add_compare_command(CLI::App& app, Runner& run);
 void add_bench_train(CLI::App* bench, Runner& run);
+// `ggtwin analyze`: failed attempts' root causes and what-if replays.
+void add_analyze_command(CLI::App& app, Runner& run);
 
 }  // namespace ggtwin::cli

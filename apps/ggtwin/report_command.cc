@@ -198,26 +198,11 @@ int run_report(const std::filesystem::path& dir) {
     if (t.contains("hints"))
       for (const auto& x : t["hints"]) hints += (hints.empty() ? "" : "; ") + x.get<std::string>();
     h << "<div class=fail>";
-    if (t.contains("frame_file") &&
-        std::filesystem::exists(dir / t["frame_file"].get<std::string>())) {
-      const NpyArray a = read_npy(dir / t["frame_file"].get<std::string>());
-      if (a.shape.size() == 2) {
-        DepthImage d;
-        d.height = static_cast<int>(a.shape[0]);
-        d.width = static_cast<int>(a.shape[1]);
-        d.depth_m = a.data;
-        std::optional<ImageGrasp> g;
-        if (t.contains("grasp") && t["grasp"].is_object() && t["grasp"].contains("pixel")) {
-          const Json& px = t["grasp"]["pixel"];
-          g = ImageGrasp{px["u_px"].get<double>(), px["v_px"].get<double>(),
-                         px["angle_rad"].get<double>(), px["width_px"].get<double>(),
-                         t["grasp"].value("quality", 0.0)};
-        }
-        const std::string png = "job" + std::to_string(t.value("job", 0)) + "_" +
-                                std::to_string(t.value("attempt_in_run", 0)) + ".png";
-        write_depth_with_grasp(img_dir / png, d, g ? &*g : nullptr, caption);
-        h << "<img src='report/" << png << "'><br>";
-      }
+    if (const auto d = read_decision_frame(dir, t)) {
+      const auto g = decision_grasp_px(t);
+      const std::string png = attempt_key(t) + ".png";
+      write_depth_with_grasp(img_dir / png, *d, g ? &*g : nullptr, caption);
+      h << "<img src='report/" << png << "'><br>";
     }
     h << "<b>" << html_escape(caption) << "</b><br>" << html_escape(t.value("outcome", ""));
     if (!hints.empty()) h << "<br><i>" << html_escape(hints) << "</i>";

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ggtwin/error.h"
+#include "ggtwin/npy.h"
 
 namespace ggtwin::cli {
 
@@ -27,6 +28,34 @@ std::vector<nlohmann::json> read_trial_records(const std::filesystem::path& file
   }
   if (out.empty()) throw InputError(file.string() + ": no trial records");
   return out;
+}
+
+std::optional<DepthImage> read_decision_frame(const std::filesystem::path& run_dir,
+                                              const nlohmann::json& record) {
+  if (!record.contains("frame_file") || !record["frame_file"].is_string()) return std::nullopt;
+  const auto file = run_dir / record["frame_file"].get<std::string>();
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  const NpyArray a = read_npy(file);
+  if (a.shape.size() != 2) return std::nullopt;
+  DepthImage d;
+  d.height = static_cast<int>(a.shape[0]);
+  d.width = static_cast<int>(a.shape[1]);
+  d.depth_m = a.data;
+  return d;
+}
+
+std::optional<ImageGrasp> decision_grasp_px(const nlohmann::json& t) {
+  if (!t.contains("grasp") || !t["grasp"].is_object() || !t["grasp"].contains("pixel"))
+    return std::nullopt;
+  const nlohmann::json& px = t["grasp"]["pixel"];
+  return ImageGrasp{px["u_px"].get<double>(), px["v_px"].get<double>(),
+                    px["angle_rad"].get<double>(), px["width_px"].get<double>(),
+                    t["grasp"].value("quality", 0.0)};
+}
+
+std::string attempt_key(const nlohmann::json& t) {
+  return "job" + std::to_string(t.value("job", 0)) + "_" +
+         std::to_string(t.value("attempt_in_run", 0));
 }
 
 }  // namespace ggtwin::cli

@@ -4,12 +4,25 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
+
+#include "ggtwin/depth_image.h"
+#include "ggtwin/grasp.h"
 
 namespace ggtwin::cli {
 
 // Every record in file order; a torn last line (a killed run) is dropped. A missing
 // file, a line that is not JSON elsewhere, or no record at all is an InputError.
 std::vector<nlohmann::json> read_trial_records(const std::filesystem::path& trials_jsonl);
+
+// The depth frame a failed attempt decided on (its "frame_file" under `run_dir`), or
+// nullopt where none was kept; and the grasp it chose, in that frame's pixels.
+std::optional<DepthImage> read_decision_frame(const std::filesystem::path& run_dir,
+                                              const nlohmann::json& record);
+std::optional<ImageGrasp> decision_grasp_px(const nlohmann::json& record);
+
+// "jobJ_K": a record's name in file names and page anchors.
+std::string attempt_key(const nlohmann::json& record);
 
 }  // namespace ggtwin::cli

@@ -67,6 +67,8 @@ double tilt_between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 GraspSite probe_grasp_site(const PhysicsWorld& world, const Eigen::Vector3d& centre_m,
                            double angle_rad, double opening_m, double finger_width_m) {
   GraspSite site;
+  site.opening_m = opening_m;
+  site.finger_width_m = finger_width_m;
   const Eigen::Vector2d axis(std::cos(angle_rad), std::sin(angle_rad));
   const Eigen::Vector2d across(-axis.y(), axis.x());
   const Eigen::Vector2d c = centre_m.head<2>();
@@ -128,7 +130,9 @@ GraspSite probe_grasp_site(const PhysicsWorld& world, const Eigen::Vector3d& cen
 }
 
 Json to_json(const GraspSite& s) {
-  return {{"rays", s.rays},
+  return {{"opening_m", q(s.opening_m)},
+          {"finger_width_m", q(s.finger_width_m)},
+          {"rays", s.rays},
           {"hits_by_object", s.hits_by_object},
           {"object", s.object},
           {"object_fraction", q(s.object_fraction)},
@@ -153,6 +157,8 @@ AttemptEvidence::AttemptEvidence(const PhysicsWorld& world, const FingerBodies& 
                         {"friction", q(o.body->getFriction())}});
   }
   columns_ = Json::object();
+  // Bullet's contact friction is the product of the two bodies' (its default combiner).
+  if (!fingers.left.empty()) finger_friction_ = q(fingers.left.front()->getFriction());
 }
 
 void AttemptEvidence::start_lift(const PhysicsWorld& world) {
@@ -200,12 +206,22 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
     f.force_by_object[id] += force_n;
   });
   double penetration_m = 0.0;
+  std::string penetration_with;  // what an object penetrates deepest: finger, table, object, robot
   for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
     const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
-    if (world.object_id_of(m->getBody0()) < 0 && world.object_id_of(m->getBody1()) < 0) continue;
-    for (int k = 0; k < m->getNumContacts(); ++k)
-      penetration_m =
-          std::max(penetration_m, -static_cast<double>(m->getContactPoint(k).getDistance()));
+    const btCollisionObject* a = m->getBody0();
+    const btCollisionObject* b = m->getBody1();
+    if (world.object_id_of(a) < 0) std::swap(a, b);
+    if (world.object_id_of(a) < 0) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const double depth_m = -static_cast<double>(m->getContactPoint(k).getDistance());
+      if (depth_m <= penetration_m) continue;
+      penetration_m = depth_m;
+      penetration_with = world.object_id_of(b) >= 0                             ? "object"
+                         : b == world.table_body()                              ? "table"
+                         : std::find(both.begin(), both.end(), b) != both.end() ? "finger"
+                                                                                : "robot";
+    }
   }
   // The object the grasp is aimed at: the one nearest the target, once there is one.
   int focus = -1;
@@ -255,6 +271,7 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
   push("right_object", pushed_hardest(right));
   push("fingers_table_points", left.table_points + right.table_points);
   push("penetration_m", q(penetration_m));
+  push("penetration_with", penetration_with);
   if (target) {
     const Eigen::Vector3d g = target->position_m;
     push("target", {q(g.x()), q(g.y()), q(g.z()), q(target->angle_rad), q(target->width_m)});
@@ -291,7 +308,11 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
 }
 
 Json AttemptEvidence::to_json() const {
-  return {{"cycles", cycles_}, {"objects", objects_}, {"stages", stages_}, {"series", columns_}};
+  return {{"cycles", cycles_},
+          {"finger_friction", finger_friction_},
+          {"objects", objects_},
+          {"stages", stages_},
+          {"series", columns_}};
 }
 
 }  // namespace ggtwin::sim

@@ -22,6 +22,8 @@ namespace ggtwin::sim {
 // rectangle the pads sweep (the opening along the grasp's axis by the finger's width
 // across it), and the nearest object around it where none is under it.
 struct GraspSite {
+  double opening_m = 0.0;       // the rectangle probed: the opening the fingers descend at
+  double finger_width_m = 0.0;  // by the fingers' width
   int rays = 0;
   std::map<std::string, int> hits_by_object;  // rays that meet each object first
   std::string object;                         // the object most rays meet ("" none)
@@ -55,6 +57,7 @@ class AttemptEvidence {
   std::map<int, Eigen::Isometry3d> start_poses_;  // every object at the attempt's start
   std::map<int, Eigen::Isometry3d> T_finger_object_at_lift_;
   nlohmann::json objects_;
+  double finger_friction_ = 0.0;
   nlohmann::json columns_;
   std::vector<nlohmann::json> stages_;
   AttemptStage last_stage_ = AttemptStage::done;

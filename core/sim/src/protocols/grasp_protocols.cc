@@ -151,7 +151,7 @@ class GraspProtocol final : public Protocol {
         ++attempts_done;
         if (Json::parse(l).value("success", false)) ++successes_done;
       }
-    ProgressMeter progress(std::cerr, "attempts", static_cast<std::int64_t>(jobs.size()),
+    ProgressMeter progress(std::cerr, "attempts", only ? 1 : static_cast<std::int64_t>(jobs.size()),
                            static_cast<std::int64_t>(resumed.size()));
     std::int64_t jobs_done = static_cast<std::int64_t>(resumed.size());
 

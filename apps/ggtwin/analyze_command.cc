@@ -1,0 +1,278 @@
+// `ggtwin analyze RUN [--attempt N] [--json] [--html OUT] [--what-if SPEC] [--scenario F]`:
+// names the root cause of every failed attempt of a twin run (failure_classes.h),
+// shows the evidence, and replays one attempt with one factor changed to see whether
+// the outcome flips (what_if_replay.h).
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include "analysis_page.h"
+#include "commands.h"
+#include "failure_classes.h"
+#include "ggtwin/error.h"
+#include "trial_records.h"
+#include "what_if_replay.h"
+
+namespace ggtwin::cli {
+namespace {
+
+using Json = nlohmann::json;
+
+struct AnalyzeArgs {
+  std::string run;
+  std::string attempt;
+  bool json = false;
+  std::string html;
+  std::string what_if;
+  std::string scenario;
+};
+
+Json read_evidence(const std::filesystem::path& dir, const Json& r) {
+  if (!r.contains("evidence_file") || !r["evidence_file"].is_string()) return nullptr;
+  std::ifstream in(dir / r["evidence_file"].get<std::string>());
+  if (!in) return nullptr;
+  Json j = Json::parse(in, nullptr, false);
+  const auto array_at = [&j](const char* k) { return j.contains(k) && j[k].is_array(); };
+  if (j.is_discarded() || !j.is_object() || !j.contains("series") || !j["series"].is_object() ||
+      !j["series"].contains("t_s") || !j["series"]["t_s"].is_array() || !array_at("stages") ||
+      !array_at("objects"))
+    throw InputError((dir / r["evidence_file"].get<std::string>()).string() +
+                     ": not an evidence file");
+  return j;
+}
+
+// "N" (job N, its first attempt) or "J:K" (attempt K of clutter job J).
+std::pair<std::int64_t, int> parse_attempt(const std::string& s) {
+  const auto bad = [&s] {
+    return InputError("--attempt '" + s + "': expected a job number N or J:K (attempt K of job J)");
+  };
+  try {
+    std::size_t used = 0;
+    const std::size_t colon = s.find(':');
+    const std::int64_t job = std::stoll(s.substr(0, colon), &used);
+    if (used != (colon == std::string::npos ? s.size() : colon) || job < 0) throw bad();
+    int k = 0;
+    if (colon != std::string::npos) {
+      k = std::stoi(s.substr(colon + 1), &used);
+      if (used != s.size() - colon - 1 || k < 0) throw bad();
+    }
+    return {job, k};
+  } catch (const std::logic_error&) {
+    throw bad();
+  }
+}
+
+Json verdict_json(const Json& r, const FailureVerdict& v) {
+  return {{"attempt", attempt_key(r)},
+          {"job", r.value("job", 0)},
+          {"attempt_in_run", r.value("attempt_in_run", 0)},
+          {"object", r.value("object", "")},
+          {"controller", r.value("controller", "")},
+          {"outcome", r.value("outcome", "")},
+          {"class", v.cls},
+          {"detail", v.detail},
+          {"t_s", v.t_s >= 0 ? Json(v.t_s) : Json(nullptr)},
+          {"evidence", v.used_evidence}};
+}
+
+std::string label_of(const std::string& id) {
+  for (const FailureClass& c : failure_classes())
+    if (c.id == id) return c.label;
+  return id;
+}
+
+// Replays `record` with each change; prints and returns what each did to the outcome.
+Json run_what_ifs(const std::filesystem::path& dir, const Json& record,
+                  const std::vector<WhatIfChange>& changes,
+                  const std::optional<std::filesystem::path>& scenario, bool quiet) {
+  Json out = Json::array();
+  const bool was = record.value("success", false);
+  int done = 0;
+  for (const WhatIfChange& c : changes) {
+    if (!quiet)
+      std::cerr << "what-if " << ++done << "/" << changes.size() << ": " << c.spec << " ...\n";
+    const Replay rp = replay_attempt(dir, record, c, scenario);
+    const bool now = rp.record.value("success", false);
+    Json e = {{"what_if", c.spec},   {"size", c.size},
+              {"success", now},      {"outcome", rp.record.value("outcome", "")},
+              {"flips", now != was}, {"replay_dir", rp.dir.string()}};
+    if (c.change.neutral()) {
+      // A faithful replay: the same record, and the same evidence where the run kept it.
+      e["identical"] = replay_comparable(rp.record) == replay_comparable(record);
+      const Json ev0 = read_evidence(dir, record);
+      e["evidence_identical"] =
+          ev0.is_null() ? Json(nullptr) : Json(ev0 == read_evidence(rp.dir, rp.record));
+    } else if (!now) {
+      const Json ev = read_evidence(rp.dir, rp.record);
+      e["class"] = classify_failure(rp.record, ev.is_null() ? nullptr : &ev).cls;
+    }
+    if (!quiet) {
+      std::cout << "  " << std::left << std::setw(16) << c.spec << " -> "
+                << rp.record.value("outcome", "");
+      if (e.contains("identical")) {
+        std::cout << (e["identical"].get<bool>() ? "  (record identical to the original"
+                                                 : "  (record DIFFERS from the original");
+        if (e["evidence_identical"].is_boolean())
+          std::cout << (e["evidence_identical"].get<bool>() ? ", evidence identical)"
+                                                            : ", evidence DIFFERS)");
+        else
+          std::cout << ")";
+      } else if (now != was)
+        std::cout << "  (flips: " << (now ? "saved" : "now fails") << ")";
+      std::cout << "\n";
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+int analyze(const AnalyzeArgs& a) {
+  const std::filesystem::path dir = a.run;
+  const std::vector<Json> records = read_trial_records(dir / "trials.jsonl");
+  const std::optional<std::filesystem::path> scenario =
+      a.scenario.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scenario);
+  if (!a.what_if.empty() && a.attempt.empty())
+    throw InputError("--what-if replays one attempt: give --attempt N");
+
+  std::vector<AnalysedAttempt> failed;
+  std::map<std::string, std::vector<std::string>> by_class;
+  for (const Json& r : records) {
+    if (r.value("success", false)) continue;
+    AnalysedAttempt x{r, read_evidence(dir, r), {}};
+    x.verdict = classify_failure(r, x.evidence.is_null() ? nullptr : &x.evidence);
+    by_class[x.verdict.cls].push_back(attempt_key(r));
+    failed.push_back(std::move(x));
+  }
+  Json summary = {{"run", dir.string()},
+                  {"attempts", records.size()},
+                  {"failed", failed.size()},
+                  {"classes", Json::array()}};
+  for (const FailureClass& c : failure_classes()) {
+    const auto it = by_class.find(c.id);
+    const std::size_t n = it == by_class.end() ? 0 : it->second.size();
+    Json examples = Json::array();
+    if (n > 0)
+      for (std::size_t i = 0; i < std::min<std::size_t>(3, n); ++i)
+        examples.push_back(it->second[i]);
+    summary["classes"].push_back({{"id", c.id},
+                                  {"label", c.label},
+                                  {"rule", c.rule},
+                                  {"count", n},
+                                  {"share", failed.empty() ? 0.0 : double(n) / failed.size()},
+                                  {"examples", examples}});
+  }
+  const std::size_t unexplained =
+      by_class.count("unexplained") ? by_class["unexplained"].size() : 0;
+  summary["unexplained_share"] = failed.empty() ? 0.0 : double(unexplained) / failed.size();
+
+  if (!a.attempt.empty()) {
+    const auto [job, k] = parse_attempt(a.attempt);
+    const Json* rec = nullptr;
+    for (const Json& r : records)
+      if (r.value("job", -1) == job && r.value("attempt_in_run", 0) == k) rec = &r;
+    if (rec == nullptr)
+      throw InputError(dir.string() + ": no attempt " + a.attempt + " (jobs 0.." +
+                       std::to_string(records.back().value("job", 0)) + ")");
+    Json one = {{"attempt", attempt_key(*rec)},
+                {"object", rec->value("object", "")},
+                {"controller", rec->value("controller", "")},
+                {"success", rec->value("success", false)},
+                {"outcome", rec->value("outcome", "")}};
+    const Json ev = read_evidence(dir, *rec);
+    if (!rec->value("success", false)) {
+      const FailureVerdict v = classify_failure(*rec, ev.is_null() ? nullptr : &ev);
+      one["verdict"] = verdict_json(*rec, v);
+    }
+    if (!a.json) {
+      std::cout << attempt_key(*rec) << ": " << rec->value("object", "") << ", "
+                << rec->value("controller", "") << " -> " << rec->value("outcome", "") << "\n";
+      if (one.contains("verdict")) {
+        const Json& v = one["verdict"];
+        std::cout << "  class: " << label_of(v["class"])
+                  << "\n  evidence: " << v["detail"].get<std::string>();
+        if (v["t_s"].is_number()) std::cout << " (at " << v["t_s"].get<double>() << " s)";
+        std::cout << "\n  rule: ";
+        for (const FailureClass& c : failure_classes())
+          if (c.id == v["class"]) std::cout << c.rule << "\n";
+        if (ev.is_null())
+          std::cout << "  (no per-cycle evidence kept: rerun with --record all, or replay with "
+                       "--what-if none)\n";
+      }
+    }
+    if (!a.what_if.empty()) {
+      std::vector<WhatIfChange> changes;
+      if (a.what_if == "auto")
+        changes = standard_what_ifs();
+      else
+        changes.push_back(parse_what_if(a.what_if));
+      if (!a.json) std::cout << "what-if replays of " << attempt_key(*rec) << ":\n";
+      one["what_if"] = run_what_ifs(dir, *rec, changes, scenario, a.json);
+      if (a.what_if == "auto") {
+        const Json* best = nullptr;
+        for (const Json& e : one["what_if"])
+          if (e["flips"].get<bool>() && (best == nullptr || e["size"] < (*best)["size"])) best = &e;
+        one["smallest_saving_change"] = best ? (*best)["what_if"] : Json(nullptr);
+        if (!a.json)
+          std::cout << (best ? "smallest change that flips it: " +
+                                   (*best)["what_if"].get<std::string>()
+                             : std::string("no standard change flips it"))
+                    << "\n";
+      }
+    }
+    if (a.json) std::cout << one.dump(2) << "\n";
+    return 0;
+  }
+
+  if (a.json) {
+    Json out = summary;
+    out["attempts_analysed"] = Json::array();
+    for (const AnalysedAttempt& x : failed)
+      out["attempts_analysed"].push_back(verdict_json(x.record, x.verdict));
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << dir.string() << ": " << records.size() << " attempts, " << failed.size()
+              << " failed\n";
+    std::cout << std::left << std::setw(40) << "class" << std::right << std::setw(6) << "count"
+              << std::setw(7) << "share"
+              << "  examples\n";
+    for (const Json& c : summary["classes"]) {
+      if (c["count"].get<std::size_t>() == 0) continue;
+      std::cout << std::left << std::setw(40) << c["label"].get<std::string>() << std::right
+                << std::setw(6) << c["count"].get<std::size_t>() << std::setw(6)
+                << std::lround(100.0 * c["share"].get<double>()) << "%  ";
+      for (const Json& e : c["examples"]) std::cout << e.get<std::string>() << " ";
+      std::cout << "\n";
+    }
+    std::cout << "unexplained: " << std::lround(100.0 * summary["unexplained_share"].get<double>())
+              << "%\n";
+  }
+  if (!a.html.empty()) {
+    write_analysis_page(a.html, dir, summary, failed);
+    if (!a.json) std::cout << "wrote " << a.html << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_analyze_command(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand(
+      "analyze",
+      "Why each failed attempt of a twin run failed, with the evidence; what-if replays");
+  auto args = std::make_shared<AnalyzeArgs>();
+  cmd->add_option("run", args->run, "The --out folder of a `ggtwin run`")->required();
+  cmd->add_option("--attempt", args->attempt, "One attempt: job N, or J:K for clutter job J");
+  cmd->add_flag("--json", args->json, "JSON on stdout");
+  cmd->add_option("--html", args->html, "Write the analysis page (images in <stem>_files/)");
+  cmd->add_option("--what-if", args->what_if,
+                  "Replay --attempt with one change: friction=Kx, force=Kx, speed=Kx, "
+                  "offset_mm=DX,DY, angle_deg=D, depth_mm=D; none (unchanged, checks the replay "
+                  "is faithful); auto (a standard set, smallest first)");
+  cmd->add_option("--scenario", args->scenario,
+                  "The run's scenario file, where run.json's path no longer holds it");
+  cmd->callback([&run, args] { run = [args] { return analyze(*args); }; });
+}
+
+}  // namespace ggtwin::cli

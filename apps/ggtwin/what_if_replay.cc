@@ -1,0 +1,157 @@
+#include "what_if_replay.h"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "ggtwin/error.h"
+#include "ggtwin/plugin_registry.h"
+#include "ggtwin/scenario.h"
+#include "trial_records.h"
+
+namespace ggtwin::cli {
+namespace {
+
+using Json = nlohmann::json;
+
+const char* const kForms =
+    "friction=Kx, force=Kx, speed=Kx, offset_mm=DX,DY, angle_deg=D, depth_mm=D, none or auto";
+
+double number(const std::string& text, const std::string& spec) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw InputError("--what-if " + spec + ": '" + text + "' is not a number (forms: " + kForms +
+                     ")");
+  return v;
+}
+
+double factor(std::string text, const std::string& spec) {
+  if (!text.empty() && text.back() == 'x') text.pop_back();
+  const double k = number(text, spec);
+  if (k <= 0.0 || k > 10.0)
+    throw InputError("--what-if " + spec + ": the factor must lie in (0, 10]");
+  return k;
+}
+
+Json read_json(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": missing (not the --out folder of a twin run?)");
+  Json j = Json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw InputError(file.string() + ": not JSON");
+  return j;
+}
+
+std::string slug(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ? c : '_';
+  return out;
+}
+
+}  // namespace
+
+WhatIfChange parse_what_if(const std::string& spec) {
+  WhatIfChange w;
+  w.spec = spec;
+  if (spec == "none") return w;
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos)
+    throw InputError("--what-if '" + spec + "': expected KEY=VALUE (forms: " + kForms + ")");
+  const std::string key = spec.substr(0, eq), value = spec.substr(eq + 1);
+  if (key == "friction") {
+    w.change.friction_scale = factor(value, spec);
+    w.size = std::abs(std::log2(w.change.friction_scale));
+  } else if (key == "force") {
+    w.change.force_scale = factor(value, spec);
+    w.size = std::abs(std::log2(w.change.force_scale));
+  } else if (key == "speed") {
+    w.change.speed_scale = factor(value, spec);
+    w.size = std::abs(std::log2(w.change.speed_scale));
+  } else if (key == "offset_mm") {
+    const std::size_t comma = value.find(',');
+    if (comma == std::string::npos)
+      throw InputError("--what-if " + spec + ": offset_mm takes DX,DY (millimetres, base frame)");
+    w.change.offset_x_m = 1e-3 * number(value.substr(0, comma), spec);
+    w.change.offset_y_m = 1e-3 * number(value.substr(comma + 1), spec);
+    w.size = 100.0 * std::hypot(w.change.offset_x_m, w.change.offset_y_m);  // 10 mm: 1
+  } else if (key == "angle_deg") {
+    w.change.angle_rad = number(value, spec) * std::numbers::pi / 180.0;
+    w.size = std::abs(number(value, spec)) / 30.0;
+  } else if (key == "depth_mm") {
+    w.change.depth_m = 1e-3 * number(value, spec);
+    w.size = std::abs(number(value, spec)) / 10.0;
+  } else {
+    throw InputError("--what-if '" + spec + "': unknown factor '" + key + "' (forms: " + kForms +
+                     ")");
+  }
+  return w;
+}
+
+std::vector<WhatIfChange> standard_what_ifs() {
+  std::vector<WhatIfChange> out;
+  for (const char* s :
+       {"offset_mm=5,0", "offset_mm=-5,0", "offset_mm=0,5", "offset_mm=0,-5", "angle_deg=15",
+        "angle_deg=-15", "depth_mm=5", "depth_mm=-5", "friction=1.5x", "force=2x", "speed=0.5x",
+        "friction=2x", "offset_mm=10,0", "offset_mm=-10,0", "offset_mm=0,10", "offset_mm=0,-10"})
+    out.push_back(parse_what_if(s));
+  std::stable_sort(out.begin(), out.end(),
+                   [](const WhatIfChange& a, const WhatIfChange& b) { return a.size < b.size; });
+  return out;
+}
+
+Json replay_comparable(const Json& record) {
+  Json r = record;
+  r.erase("timing");
+  r.erase("what_if");
+  return r;
+}
+
+Replay replay_attempt(const std::filesystem::path& run_dir, const Json& record,
+                      const WhatIfChange& change,
+                      const std::optional<std::filesystem::path>& scenario_file) {
+  const Json run = read_json(run_dir / "run.json");
+  const std::filesystem::path file =
+      scenario_file ? *scenario_file
+                    : std::filesystem::path(run.value("scenario_file", std::string{}));
+  if (file.empty() || !std::filesystem::exists(file))
+    throw InputError(file.string() + ": the run's scenario is not there (give --scenario FILE)");
+  const Scenario scenario = load_scenario(file);
+  const PluginRegistry registry = PluginRegistry::discover();
+  check_plugins_available(scenario, registry);
+  RunOptions o;
+  o.seed = run.at("seed").get<std::uint64_t>();
+  o.trials = run.at("trials").get<std::int64_t>();
+  for (const Json& name : run.at("objects")) {
+    const std::string n = name.get<std::string>();
+    o.objects.push_back(n.substr(n.find('/') + 1));
+  }
+  o.threads = 1;
+  o.evidence = EvidenceRecording::all;
+  o.only_job = record.at("job").get<std::int64_t>();
+  o.what_if_attempt = record.value("attempt_in_run", 0);
+  o.what_if = change.change;
+  o.out_dir = run_dir / "what_if" / (attempt_key(record) + "_" + slug(change.spec));
+  std::filesystem::remove_all(o.out_dir);
+  std::ostringstream sink;  // the replay's table says nothing the caller wants
+  run_scenario(scenario, registry, o, sink);
+  Json a = run, b = read_json(o.out_dir / "run.json");
+  a.erase("scenario_file");
+  b.erase("scenario_file");
+  if (a != b)
+    throw InputError(file.string() + " no longer plans the run in " + run_dir.string() +
+                     " (its objects, controllers, sigmas or jobs changed); a replay would not be "
+                     "the same attempt");
+  for (Json& r : read_trial_records(o.out_dir / "trials.jsonl"))
+    if (r.value("attempt_in_run", 0) == o.what_if_attempt) return {std::move(r), o.out_dir};
+  throw InputError(o.out_dir.string() + ": the replay did not reach attempt " +
+                   std::to_string(o.what_if_attempt) + " of its job");
+}
+
+}  // namespace ggtwin::cli

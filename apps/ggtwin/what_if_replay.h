@@ -1,0 +1,45 @@
+// Replaying one attempt of a finished twin run with one factor changed (`ggtwin
+// analyze --what-if`): the run's scenario, seed, trials and objects plan the same jobs,
+// only the attempt's job runs, and the change applies to that attempt alone. An
+// unchanged replay gives the original record bit for bit outside its timing.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ggtwin/protocol.h"
+
+namespace ggtwin::cli {
+
+struct WhatIfChange {
+  std::string spec;  // as written, e.g. "friction=1.5x"
+  WhatIf change;
+  double size = 0.0;  // how big a change it is (for "the smallest that saves it")
+};
+
+// friction=Kx | force=Kx | speed=Kx | offset_mm=DX,DY | angle_deg=D | depth_mm=D | none.
+// Anything else is an InputError naming the forms.
+WhatIfChange parse_what_if(const std::string& spec);
+// The standard set `--what-if auto` tries, smallest first.
+std::vector<WhatIfChange> standard_what_ifs();
+
+struct Replay {
+  nlohmann::json record;      // the replayed attempt's trial record
+  std::filesystem::path dir;  // where the replay's run went (RUN/what_if/...)
+};
+
+// Replays the attempt `record` of the run in `run_dir` with `change`, into
+// RUN/what_if/<attempt>_<spec>/ (replaced if there). `scenario_file` overrides the one
+// run.json names. A scenario that no longer plans the same run is an InputError.
+Replay replay_attempt(const std::filesystem::path& run_dir, const nlohmann::json& record,
+                      const WhatIfChange& change,
+                      const std::optional<std::filesystem::path>& scenario_file);
+
+// The record without what may differ between runs of the same attempt (timing, the
+// replay's own keys): equal for a faithful replay.
+nlohmann::json replay_comparable(const nlohmann::json& record);
+
+}  // namespace ggtwin::cli
