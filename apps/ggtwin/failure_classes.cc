@@ -38,19 +38,20 @@ const std::vector<FailureClass> kClasses = {
     {"off_graspable_part", "grasp off the object's graspable part",
      "the object covers less than half the fingers' width across the grasp axis: the pads "
      "catch an edge"},
-    {"approach_collision", "approach collision",
-     "a finger touches the table or an object before the fingers close (evidence); without "
-     "evidence, the FCL check of the approach finds a finger or the palm meeting one"},
     {"pushed_or_tipped", "object pushed or tipped before closing",
      "the target moved more than 15 mm or tipped more than 15 deg before the fingers closed"},
+    {"approach_collision", "approach collision",
+     "a finger touches the table or an object before the fingers start closing on it "
+     "(evidence); without "
+     "evidence, the FCL check of the approach finds a finger or the palm meeting one"},
     {"solver_artefact", "solver artefact",
      "a contact penetrates more than 2 mm, or the target moves faster than 4 m/s"},
     {"no_contact", "no contact at closing",
      "neither finger touches an object when the lift starts"},
     {"one_finger", "contact on one finger only", "only one finger touches the object at the lift"},
     {"weak_grip", "grip force below what friction needs",
-     "friction-cone margin 2 mu N / (m g) below 1 over the lift's first 0.25 s (N the weaker "
-     "finger's normal force, mu the pads' and object's friction combined)"},
+     "friction-cone margin 2 mu N / (m g) below 1 (N the weaker finger's normal force, median "
+     "over the lift's first 0.25 s; mu the pads' and the object's friction combined)"},
     {"slip_in_lift", "slip in the lift",
      "the object moves more than 10 mm or turns more than 15 deg in the fingers while lifted"},
     {"dropped", "dropped during the lift", "held more than 10 mm up, then no longer gripped"},
@@ -128,30 +129,9 @@ std::optional<FailureVerdict> from_evidence(const Json& rec, const Json& ev, boo
   const double t_lift = stage_start(ev, "lift");
   const double t_moved = rec.contains("movement") ? num(rec["movement"], "at_s", -1.0) : -1.0;
   if (before_close) {
-    // A finger touching anything before the fingers close is a collision on the way in.
-    for (std::size_t i = 0; i < s.n; ++i) {
-      const double t = s.t(i);
-      if (t_close >= 0 && t >= t_close) break;
-      for (const char* f : {"left", "right"}) {
-        const std::string side(f);
-        if (s.at((side + "_points").c_str(), i).value_or(0) > 0) {
-          const int id = static_cast<int>(s.at((side + "_object").c_str(), i).value_or(-1));
-          const int focus = static_cast<int>(s.at("focus_object", i).value_or(-1));
-          const Json* o = object_facts(ev, id);
-          const std::string name = o ? o->value("name", "?") : "?";
-          return verdict(
-              "approach_collision",
-              side + " finger with " +
-                  (id == focus ? "the target (" + name + ")" : "another object (" + name + ")") +
-                  " before closing",
-              t, true);
-        }
-      }
-      if (s.at("fingers_table_points", i).value_or(0) > 0)
-        return verdict("approach_collision", "a finger with the table before closing", t, true);
-    }
-    // Pushed or tipped before closing: the target's pose against where it stood when
-    // the grasp was chosen (after the experiment's own movement, if any).
+    // Pushed or tipped before closing (whatever touched it first): the target's pose
+    // against where it stood when the grasp was chosen (after the experiment's own
+    // movement, if any).
     std::optional<std::array<double, 3>> ref;
     for (std::size_t i = 0; i < s.n; ++i) {
       const double t = s.t(i);
@@ -183,6 +163,38 @@ std::optional<FailureVerdict> from_evidence(const Json& rec, const Json& ev, boo
                            by + " before the fingers closed",
                        t, true);
       }
+    }
+    // Otherwise a finger touching anything before the fingers close on it is a
+    // collision on the way in.
+    // Until the fingers have closed 2 mm from the width they came down at, a contact
+    // came from the descent, not from the grip (the controller may switch to closing
+    // in the very cycle a finger lands).
+    double open_w = 0.0;
+    for (std::size_t i = 0; i < s.n && (t_close < 0 || s.t(i) < t_close); ++i)
+      open_w = s.at("width_m", i).value_or(open_w);
+    for (std::size_t i = 0; i < s.n; ++i) {
+      const double t = s.t(i);
+      if (t_lift >= 0 && t >= t_lift) break;
+      if (t_close >= 0 && t >= t_close && s.at("width_m", i).value_or(0.0) < open_w - 0.002) break;
+      for (const char* f : {"left", "right"}) {
+        const std::string side(f);
+        if (s.at((side + "_points").c_str(), i).value_or(0) > 0) {
+          const int id = static_cast<int>(s.at((side + "_object").c_str(), i).value_or(-1));
+          const int focus = static_cast<int>(s.at("focus_object", i).value_or(-1));
+          const Json* o = object_facts(ev, id);
+          const std::string name = o ? o->value("name", "?") : "?";
+          const double n = s.at((side + "_force_n").c_str(), i).value_or(0);
+          return verdict(
+              "approach_collision",
+              side + " finger lands on " +
+                  (id == focus ? "the target (" + name + ")" : "another object (" + name + ")") +
+                  " before the fingers close (" + fixed(n, 0) + " N)",
+              t, true);
+        }
+      }
+      if (s.at("fingers_table_points", i).value_or(0) > 0)
+        return verdict("approach_collision", "a finger meets the table before the fingers close", t,
+                       true);
     }
     return std::nullopt;
   }
@@ -225,11 +237,16 @@ std::optional<FailureVerdict> from_evidence(const Json& rec, const Json& ev, boo
   double margin = -1.0, mu = 0.0, mass = 0.0, n_min = 0.0;
   if (facts != nullptr) {
     mass = num(*facts, "mass_kg", 0.0);
-    mu = std::min(10.0, num(*facts, "friction", 0.0) * num(ev, "finger_friction", 0.0));
-    for (std::size_t i = i_lift; i < s.n && s.t(i) <= t_lift + kGripWindow_s; ++i) {
-      const double n =
-          std::min(s.at("left_force_n", i).value_or(0), s.at("right_force_n", i).value_or(0));
-      n_min = std::max(n_min, n);
+    // The friction in force when the lift began (a replay may have changed it).
+    const double mu_object = num(*facts, "friction_at_lift", num(*facts, "friction", 0.0));
+    mu = std::min(10.0, mu_object * num(ev, "finger_friction", 0.0));
+    std::vector<double> weaker;  // the weaker finger's force, cycle by cycle
+    for (std::size_t i = i_lift; i < s.n && s.t(i) <= t_lift + kGripWindow_s; ++i)
+      weaker.push_back(
+          std::min(s.at("left_force_n", i).value_or(0), s.at("right_force_n", i).value_or(0)));
+    if (!weaker.empty()) {
+      std::nth_element(weaker.begin(), weaker.begin() + weaker.size() / 2, weaker.end());
+      n_min = weaker[weaker.size() / 2];
     }
     if (mass > 0) margin = 2.0 * mu * n_min / (mass * kGravity_mps2);
   }

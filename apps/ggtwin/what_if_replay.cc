@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "ggtwin/atomic_file.h"
 #include "ggtwin/error.h"
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/scenario.h"
@@ -116,6 +117,10 @@ Json replay_comparable(const Json& record) {
 Replay replay_attempt(const std::filesystem::path& run_dir, const Json& record,
                       const WhatIfChange& change,
                       const std::optional<std::filesystem::path>& scenario_file) {
+  if (std::filesystem::exists(run_dir / "what_if.json"))
+    throw InputError(run_dir.string() +
+                     " is itself a what-if replay (what_if.json): replay the original run, whose "
+                     "plan it shares");
   const Json run = read_json(run_dir / "run.json");
   const std::filesystem::path file =
       scenario_file ? *scenario_file
@@ -141,6 +146,11 @@ Replay replay_attempt(const std::filesystem::path& run_dir, const Json& record,
   std::filesystem::remove_all(o.out_dir);
   std::ostringstream sink;  // the replay's table says nothing the caller wants
   run_scenario(scenario, registry, o, sink);
+  write_text_atomically(
+      o.out_dir / "what_if.json",
+      Json{{"what_if", change.spec}, {"of", run_dir.string()}, {"attempt", attempt_key(record)}}
+              .dump(2) +
+          "\n");
   Json a = run, b = read_json(o.out_dir / "run.json");
   a.erase("scenario_file");
   b.erase("scenario_file");

@@ -32,8 +32,9 @@ struct Replay {
 };
 
 // Replays the attempt `record` of the run in `run_dir` with `change`, into
-// RUN/what_if/<attempt>_<spec>/ (replaced if there). `scenario_file` overrides the one
-// run.json names. A scenario that no longer plans the same run is an InputError.
+// RUN/what_if/<attempt>_<spec>/ (replaced if there; what_if.json there says what it
+// is). `scenario_file` overrides the one run.json names. A scenario that no longer
+// plans the same run, or a run folder that is itself a replay, is an InputError.
 Replay replay_attempt(const std::filesystem::path& run_dir, const nlohmann::json& record,
                       const WhatIfChange& change,
                       const std::optional<std::filesystem::path>& scenario_file);

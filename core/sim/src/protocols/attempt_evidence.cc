@@ -164,8 +164,11 @@ AttemptEvidence::AttemptEvidence(const PhysicsWorld& world, const FingerBodies& 
 void AttemptEvidence::start_lift(const PhysicsWorld& world) {
   if (fingers_.left.empty()) return;
   const Eigen::Isometry3d T_finger = to_eigen(fingers_.left.front()->getWorldTransform());
-  for (const SimObject& o : world.objects())
+  for (const SimObject& o : world.objects()) {
     T_finger_object_at_lift_[o.id] = T_finger.inverse() * o.T_base_object;
+    for (Json& facts : objects_)
+      if (facts["id"] == o.id) facts["friction_at_lift"] = q(o.body->getFriction());
+  }
 }
 
 void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d& T_base_tool,
