@@ -29,20 +29,6 @@ struct AnalyzeArgs {
   std::string scenario;
 };
 
-Json read_evidence(const std::filesystem::path& dir, const Json& r) {
-  if (!r.contains("evidence_file") || !r["evidence_file"].is_string()) return nullptr;
-  std::ifstream in(dir / r["evidence_file"].get<std::string>());
-  if (!in) return nullptr;
-  Json j = Json::parse(in, nullptr, false);
-  const auto array_at = [&j](const char* k) { return j.contains(k) && j[k].is_array(); };
-  if (j.is_discarded() || !j.is_object() || !j.contains("series") || !j["series"].is_object() ||
-      !j["series"].contains("t_s") || !j["series"]["t_s"].is_array() || !array_at("stages") ||
-      !array_at("objects"))
-    throw InputError((dir / r["evidence_file"].get<std::string>()).string() +
-                     ": not an evidence file");
-  return j;
-}
-
 // "N" (job N, its first attempt) or "J:K" (attempt K of clutter job J).
 std::pair<std::int64_t, int> parse_attempt(const std::string& s) {
   const auto bad = [&s] {

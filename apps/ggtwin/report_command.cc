@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "failure_classes.h"
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/depth_image.h"
 #include "ggtwin/error.h"
@@ -205,6 +206,14 @@ int run_report(const std::filesystem::path& dir) {
       h << "<img src='report/" << png << "'><br>";
     }
     h << "<b>" << html_escape(caption) << "</b><br>" << html_escape(t.value("outcome", ""));
+    // The root cause by the analysis' rules, linked to its evidence where the page is there.
+    const nlohmann::json ev = read_evidence(dir, t);
+    const FailureVerdict v = classify_failure(t, ev.is_null() ? nullptr : &ev);
+    for (const FailureClass& c : failure_classes())
+      if (c.id == v.cls)
+        h << "<br>cause: <b>" << html_escape(c.label) << "</b>: " << html_escape(v.detail);
+    if (std::filesystem::exists(dir / "analysis.html"))
+      h << " (<a href='analysis.html#" << attempt_key(t) << "'>evidence</a>)";
     if (!hints.empty()) h << "<br><i>" << html_escape(hints) << "</i>";
     h << "</div>\n";
     ++shown;

@@ -1,6 +1,7 @@
 #include "trial_records.h"
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "ggtwin/error.h"
@@ -56,6 +57,20 @@ std::optional<ImageGrasp> decision_grasp_px(const nlohmann::json& t) {
 std::string attempt_key(const nlohmann::json& t) {
   return "job" + std::to_string(t.value("job", 0)) + "_" +
          std::to_string(t.value("attempt_in_run", 0));
+}
+
+nlohmann::json read_evidence(const std::filesystem::path& dir, const nlohmann::json& r) {
+  if (!r.contains("evidence_file") || !r["evidence_file"].is_string()) return nullptr;
+  std::ifstream in(dir / r["evidence_file"].get<std::string>());
+  if (!in) return nullptr;
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  const auto array_at = [&j](const char* k) { return j.contains(k) && j[k].is_array(); };
+  if (j.is_discarded() || !j.is_object() || !j.contains("series") || !j["series"].is_object() ||
+      !j["series"].contains("t_s") || !j["series"]["t_s"].is_array() || !array_at("stages") ||
+      !array_at("objects"))
+    throw InputError((dir / r["evidence_file"].get<std::string>()).string() +
+                     ": not an evidence file");
+  return j;
 }
 
 }  // namespace ggtwin::cli

@@ -22,6 +22,10 @@ std::optional<DepthImage> read_decision_frame(const std::filesystem::path& run_d
                                               const nlohmann::json& record);
 std::optional<ImageGrasp> decision_grasp_px(const nlohmann::json& record);
 
+// The attempt's per-cycle evidence (its "evidence_file" under `run_dir`), or null
+// where none was kept; a file that is not evidence is an InputError naming it.
+nlohmann::json read_evidence(const std::filesystem::path& run_dir, const nlohmann::json& record);
+
 // "jobJ_K": a record's name in file names and page anchors.
 std::string attempt_key(const nlohmann::json& record);
 
