@@ -157,6 +157,19 @@ TEST(FailureAnalysisRuns, AnAttemptOutOfTimeIsATimeout) {
   EXPECT_EQ(a["unexplained_share"], 0.0);
 }
 
+TEST(FailureAnalysisDocs, EveryClassTheToolKnowsIsDocumented) {
+  const auto scenario = write_scenario("analyze_docs", blocks_scenario("static", "[open_loop]", 1));
+  const auto run = scenario.parent_path() / "run";
+  ASSERT_EQ(run_ggtwin("run " + scenario.string() + " --out " + run.string()).exit_code, 0);
+  const Json a = json_of(run_ggtwin("analyze " + run.string() + " --json"));
+  std::ifstream in(std::filesystem::path(GGTWIN_TEST_SOURCE_DIR) / ".." / "docs" / "analyzing.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(doc.empty());
+  ASSERT_GE(a["classes"].size(), 14u);
+  for (const Json& c : a["classes"])
+    EXPECT_NE(doc.find("| `" + c["id"].get<std::string>() + "` |"), std::string::npos) << c;
+}
+
 TEST_F(FailureAnalysis, ThePageShowsEachFailureWithItsTimeline) {
   const Json w = replay(0, "offset_mm=80,0");
   const std::filesystem::path dir = w["replay_dir"].get<std::string>();
