@@ -76,6 +76,7 @@ class BulletWorld : public PhysicsWorld {
   void remove_all_objects() override;
   void perturb_object(int id, const Eigen::Vector3d& translation_m,
                       const Eigen::AngleAxisd& rotation) override;
+  void scale_object_friction(int id, double factor) override;
   [[nodiscard]] Eigen::Vector2d object_z_range_m(int id) const override;
   bool settle(double max_s) override;
   void add_fence(double height_m) override;

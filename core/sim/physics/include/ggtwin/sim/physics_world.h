@@ -87,6 +87,9 @@ class PhysicsWorld : public World {
   // protocols' perturbation. Unknown id -> InputError.
   virtual void perturb_object(int id, const Eigen::Vector3d& translation_m,
                               const Eigen::AngleAxisd& rotation) = 0;
+  // Multiplies object `id`'s friction (sliding, rolling, spinning) by `factor`: a
+  // replay's question whether more grip would have held. Unknown id -> InputError.
+  virtual void scale_object_friction(int id, double factor) = 0;
   // Lowest and highest z of object `id`'s collision shapes (m, with their margins), from
   // its convex parts' support points. Unknown id -> InputError.
   [[nodiscard]] virtual Eigen::Vector2d object_z_range_m(int id) const = 0;
