@@ -11,12 +11,12 @@
 #   experiments grasp-experiment protocols and their summaries
 # ggtwin::sim links them all, for plugins, apps and tests that use the twin as a whole.
 
-# ggtwin_sim_library(DOMAIN SOURCES ...): the shared library ggtwin_sim_<DOMAIN>
-# (ggtwin::sim_<DOMAIN>) with the public headers in DOMAIN/include.
+# ggtwin_sim_library(DOMAIN): the shared library ggtwin_sim_<DOMAIN> (ggtwin::sim_<DOMAIN>)
+# of the folder's src/*.cc, with the public headers in its include/.
 function(ggtwin_sim_library domain)
-  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
   set(target ggtwin_sim_${domain})
-  add_library(${target} SHARED ${ARG_SOURCES})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc")
+  add_library(${target} SHARED ${sources})
   add_library(ggtwin::sim_${domain} ALIAS ${target})
   set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION}
                                              SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -1,7 +1,6 @@
 # ggtwin::sim_assets: meshes (mesh_io, HACD decomposition), object specs and manifests,
 # and the objects' Bullet shapes.
-ggtwin_sim_library(assets SOURCES src/mesh_io.cc src/mesh_hacd.cc src/object_manifest.cc
-                                  src/object_shape.cc)
+ggtwin_sim_library(assets)
 target_link_libraries(ggtwin_sim_assets PUBLIC ggtwin::core ggtwin::sim_base)
 # Convex decomposition of user meshes (mesh_hacd.cc, `decomposition: hacd`): Bullet's
 # HACD from Debian's libbullet-extras-dev; its headers come with BULLET_INCLUDE_DIRS.

@@ -1,9 +1,6 @@
 # ggtwin::sim_datagen: dataset generation (`ggtwin datagen`, src/DATAGEN.md): scenes,
 # candidate grasps, floating-gripper trials, images and their export.
-ggtwin_sim_library(datagen SOURCES src/datagen_scene.cc src/dataset_generator.cc
-                                   src/grasp_candidates.cc src/grasp_trial.cc
-                                   src/image_generator.cc src/jacquard_export.cc
-                                   src/procedural_objects.cc src/sensor_randomisation.cc)
+ggtwin_sim_library(datagen)
 target_link_libraries(ggtwin_sim_datagen
   PUBLIC ggtwin::core ggtwin::sim_assets ggtwin::sim_robot ggtwin::sim_physics
          ggtwin::sim_collision ggtwin::sim_render ggtwin::sim_sensors

@@ -1,9 +1,7 @@
 # ggtwin::sim_experiments: the grasp-experiment protocols (src/PROTOCOLS.md), their random
 # draws (grasp_experiment), trial summaries (grasp_summary, JSON), the grip watch and the
 # failed attempts' evidence (attempt_evidence).
-ggtwin_sim_library(experiments SOURCES src/attempt_evidence.cc src/grasp_experiment.cc
-                                       src/grasp_job.cc src/grasp_protocol_config.cc
-                                       src/grasp_protocols.cc src/grasp_summary.cc)
+ggtwin_sim_library(experiments)
 # The FCL approach check takes the vertical tool pose of datagen (grasp_candidates.h).
 target_link_libraries(ggtwin_sim_experiments
   PUBLIC ggtwin::core ggtwin::sim_physics nlohmann_json::nlohmann_json

@@ -1,8 +1,7 @@
 # ggtwin::sim_robot: URDF robots (robot_model), their Bullet multibodies, Cartesian
 # velocity control of the arm and the fingers' shapes.
 find_package(urdfdom REQUIRED)
-ggtwin_sim_library(robot SOURCES src/robot_model.cc src/robot_multibody.cc
-                                 src/robot_arm_control.cc src/finger_shape.cc)
+ggtwin_sim_library(robot)
 # Link meshes are read with mesh_io (assets).
 target_link_libraries(ggtwin_sim_robot PUBLIC ggtwin::core
                                        PRIVATE ggtwin::sim_base ggtwin::sim_assets

@@ -1,5 +1,5 @@
 # ggtwin::sim_sensors: the SR300 depth camera model applied to rendered depth.
-ggtwin_sim_library(sensors SOURCES src/sr300_model.cc)
+ggtwin_sim_library(sensors)
 target_link_libraries(ggtwin_sim_sensors PUBLIC ggtwin::core ggtwin::sim_render
                                          PRIVATE Threads::Threads)
 # The SR300 model runs over every pixel of every simulated frame: GCC 12 vectorises its
