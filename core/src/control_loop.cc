@@ -39,10 +39,10 @@ CycleReport ControlLoop::cycle() {
   if (r.frame) {
     // A frame the detector cannot use (all invalid: closer than the camera's minimum
     // range, say) is not the end of an attempt: the controller keeps its last target.
-    r.frame->T_base_camera.translation() += believed_minus_real_m_;
+    for (const auto& hook : frame_hooks_) hook(*r.frame);
     try {
       r.detection = rig_.detector().detect(*r.frame);
-      if (detection_hook_) detection_hook_(*r.detection);
+      for (const auto& hook : detection_hooks_) hook(*r.detection);
     } catch (const InputError& e) {
       r.detection_error = e.what();
     }
@@ -51,23 +51,14 @@ CycleReport ControlLoop::cycle() {
   Observation obs;
   obs.time_s = r.time_s;
   obs.T_base_tool = arm.T_base_tool();
-  obs.T_base_tool.translation() += believed_minus_real_m_;
   obs.gripper = rig_.gripper().state();
   obs.tool_force_n = arm.tool_force_n();
   obs.frame = r.frame ? &*r.frame : nullptr;
   obs.detection = r.detection ? &*r.detection : nullptr;
+  for (const auto& hook : observation_hooks_) hook(obs);
   r.command = rig_.controller().update(obs);
   wants_frames_ = r.command.wants_frames;
-  if (command_hook_) command_hook_(r.command);
-
-  // The simulated kinematic error distorts the command as a miscalibrated arm would;
-  // safety limits come after it, as the last word before the arm.
-  if (r.command.motion == MotionKind::velocity) {
-    const Eigen::Vector3d v_commanded = r.command.v_base_tool.linear_mps;
-    r.command.v_base_tool.linear_mps = I_plus_C_.transpose() * v_commanded;
-    if (feedback_ == PoseFeedback::commanded)
-      believed_minus_real_m_ += (v_commanded - r.command.v_base_tool.linear_mps) * period_s_;
-  }
+  for (const auto& hook : command_hooks_) hook(r.command);
   // Limits apply whatever the controller asked; the report keeps what was sent.
   r.command.v_base_tool =
       safety_.limit(r.command.v_base_tool, obs.T_base_tool.translation(), period_s_);

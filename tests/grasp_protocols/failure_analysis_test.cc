@@ -101,6 +101,9 @@ TEST_F(FailureAnalysis, ScriptedFailuresGetTheirClass) {
     EXPECT_EQ(w["success"], false) << c.what_if << ": " << w;
     EXPECT_EQ(w["class"], c.cls) << c.what_if << ": " << w;
   }
+  // The weak-grip rule's boundary is the physics': friction x0.03 (margin 1.4) holds
+  // where x0.02 (margin 0.9) fails.
+  EXPECT_EQ(replay(0, "friction=0.03x")["success"], true);
   // The pads over the block's edge only: some edge grasps still hold (a box's edge is
   // a grip); the first that fails must be off the graspable part.
   Json edge;

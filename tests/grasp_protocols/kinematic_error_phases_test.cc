@@ -15,6 +15,7 @@
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/rig.h"
 #include "ggtwin/scenario.h"
+#include "ggtwin/sim/kinematic_error.h"
 #include "kinematic_box_scene.h"
 
 namespace ggtwin {
@@ -29,7 +30,7 @@ struct Landing {
 // the camera: the grasp is at (0, 0, 0.10) in the base frame, the pre-grasp pose 0.17 m
 // above the grasp pose (tool 0.05 m), the tool starting at 0.55 m.
 Landing run_open_loop(const Eigen::Matrix3d& I_plus_C,
-                      ControlLoop::PoseFeedback feedback = ControlLoop::PoseFeedback::measured) {
+                      sim::PoseFeedback feedback = sim::PoseFeedback::measured) {
   const std::filesystem::path dir = std::filesystem::path(GGTWIN_TEST_BINARY_DIR) / "tests" /
                                     "scratch" / "kinematic_error_phases";
   std::filesystem::create_directories(dir / "frames");
@@ -40,7 +41,7 @@ Landing run_open_loop(const Eigen::Matrix3d& I_plus_C,
   Rig rig(sc, registry, 1);
   rig.controller().begin_attempt(1);
   ControlLoop loop(rig, 100.0);
-  loop.set_linear_velocity_error(I_plus_C, feedback);
+  sim::add_kinematic_error(loop, I_plus_C, feedback);
   Landing out;
   std::optional<Eigen::Vector3d> descent_start, close;
   for (int i = 0; i < 3000 && !close; ++i) {
@@ -96,7 +97,7 @@ TEST(KinematicErrorPhases, ARobotThatBelievesItsCommandsEndsItsDescentOffTheGras
   // so the 20 % fast descent ends where the robot believes it reached 0.05 m: 34 mm low.
   Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
   M(2, 2) = 1.2;
-  const Landing l = run_open_loop(M, ControlLoop::PoseFeedback::commanded);
+  const Landing l = run_open_loop(M, sim::PoseFeedback::commanded);
   EXPECT_NEAR(l.at_close_m.z(), 0.05 - 0.2 * 0.17, 0.004);
 }
 

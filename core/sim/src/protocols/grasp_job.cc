@@ -17,6 +17,7 @@
 #include "ggtwin/seed_derivation.h"
 #include "ggtwin/sim/datagen/grasp_candidates.h"
 #include "ggtwin/sim/grasp_collision.h"
+#include "ggtwin/sim/kinematic_error.h"
 #include "ggtwin/sim/lift_grip_watch.h"
 
 namespace ggtwin::sim {
@@ -142,7 +143,7 @@ void return_to_start(Rig& rig, PhysicsWorld& world, const Eigen::Isometry3d& T_s
 // controller's commands (its speed, its closing force); friction is the job's to change.
 void apply_what_if(const WhatIf& w, ControlLoop& loop) {
   if (w.offset_x_m != 0.0 || w.offset_y_m != 0.0 || w.angle_rad != 0.0 || w.depth_m != 0.0) {
-    loop.set_detection_hook([w](Detection& d) {
+    loop.add_detection_hook([w](Detection& d) {
       for (WorldGrasp& g : d.world_grasps) {
         g.position_m += Eigen::Vector3d(w.offset_x_m, w.offset_y_m, -w.depth_m);
         g.angle_rad = wrap_grasp_angle(g.angle_rad + w.angle_rad);
@@ -150,7 +151,7 @@ void apply_what_if(const WhatIf& w, ControlLoop& loop) {
     });
   }
   if (w.speed_scale != 1.0 || w.force_scale != 1.0) {
-    loop.set_command_hook([w](ControlCommand& c) {
+    loop.add_command_hook([w](ControlCommand& c) {
       c.v_base_tool.linear_mps *= w.speed_scale;
       c.v_base_tool.angular_radps *= w.speed_scale;
       if (c.gripper == GripperCommandKind::width) c.gripper_force_limit_n *= w.force_scale;
@@ -229,10 +230,10 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   if (job.sigma > 0.0) {
     const Eigen::Matrix3d M = sample_kinematic_error(
         job.sigma, derive_seed(job.error_seed, static_cast<std::uint64_t>(attempt_in_job)));
-    loop.set_linear_velocity_error(M, cfg.pose_feedback);
+    add_kinematic_error(loop, M, cfg.pose_feedback);
     rec["kinematic_error"] = {
         {"I_plus_C", {vec_json(M.row(0)), vec_json(M.row(1)), vec_json(M.row(2))}}};
-    if (cfg.pose_feedback == ControlLoop::PoseFeedback::commanded)
+    if (cfg.pose_feedback == PoseFeedback::commanded)
       rec["kinematic_error"]["pose_feedback"] = "commanded";
   }
   std::optional<PlannedMovement> movement;

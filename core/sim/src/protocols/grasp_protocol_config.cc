@@ -126,7 +126,7 @@ GraspProtocolConfig read_grasp_protocol_config(GraspProtocolKind kind, const Par
     if (c.sigmas.empty()) p.fail("sigmas", "give at least one sigma");
     const std::string feedback = p.get_string("pose_feedback", "measured");
     if (feedback == "commanded")
-      c.pose_feedback = ControlLoop::PoseFeedback::commanded;
+      c.pose_feedback = PoseFeedback::commanded;
     else if (feedback != "measured")
       p.fail("pose_feedback", "must be 'measured' (the paper's experiment) or 'commanded'");
   }

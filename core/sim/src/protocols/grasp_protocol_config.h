@@ -10,6 +10,7 @@
 #include "ggtwin/params.h"
 #include "ggtwin/protocol.h"
 #include "ggtwin/sim/grasp_experiment.h"
+#include "ggtwin/sim/kinematic_error.h"
 #include "ggtwin/sim/object_spec.h"
 
 namespace ggtwin::sim {
@@ -31,7 +32,7 @@ struct GraspProtocolConfig {
   std::vector<ControllerVariant> controllers;
   std::vector<double> sigmas{0.0};
   // kinematic_error: what the controller is told of the tool's pose (control_loop.h).
-  ControlLoop::PoseFeedback pose_feedback = ControlLoop::PoseFeedback::measured;
+  PoseFeedback pose_feedback = PoseFeedback::measured;
   double control_rate_hz = 100.0;
   double max_attempt_s = 20.0;  // simulated
   double lift_hold_s = 0.5;

@@ -42,7 +42,7 @@ Json run_identity(const GraspProtocolConfig& c, const Scenario& scenario, std::u
              {"sigmas", c.sigmas},
              {"jobs", jobs}};
   // Another kind of error is another run: resuming must not mix them.
-  if (c.pose_feedback == ControlLoop::PoseFeedback::commanded) id["pose_feedback"] = "commanded";
+  if (c.pose_feedback == PoseFeedback::commanded) id["pose_feedback"] = "commanded";
   return id;
 }
 
