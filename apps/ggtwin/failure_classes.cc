@@ -45,7 +45,8 @@ const std::vector<FailureClass> kClasses = {
      "(evidence); without "
      "evidence, the FCL check of the approach finds a finger or the palm meeting one"},
     {"solver_artefact", "solver artefact",
-     "a contact penetrates more than 2 mm, or the target moves faster than 4 m/s"},
+     "while a finger touches the object: a contact penetrates more than 2 mm, or the target "
+     "moves faster than 4 m/s"},
     {"no_contact", "no contact at closing",
      "neither finger touches an object when the lift starts"},
     {"one_finger", "contact on one finger only", "only one finger touches the object at the lift"},
@@ -198,10 +199,14 @@ std::optional<FailureVerdict> from_evidence(const Json& rec, const Json& ev, boo
     }
     return std::nullopt;
   }
-  // Solver artefacts while the hand works the object.
+  // Solver artefacts while the hand works the object: from closing on, while a finger
+  // still touches it (an object dropped onto the table sinks into it on impact, after
+  // the failure, not as its cause).
   for (std::size_t i = 0; i < s.n; ++i) {
     const double t = s.t(i);
     if (t_close >= 0 && t < t_close) continue;
+    if (s.at("left_points", i).value_or(0) == 0 && s.at("right_points", i).value_or(0) == 0)
+      continue;
     const double pen = s.at("penetration_m", i).value_or(0.0);
     const double speed = s.at("focus_speed_mps", i).value_or(0.0);
     if (pen > kPenetration_m) {
