@@ -185,6 +185,7 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
     double force_n = 0;
     int points = 0, table_points = 0;
     std::map<int, double> force_by_object;
+    Eigen::Vector3d contact_sum_m = Eigen::Vector3d::Zero();  // object-side contact points
   } left, right;
   const auto is_left = [&](const btCollisionObject* o) {
     return std::find(fingers_.left.begin(), fingers_.left.end(), o) != fingers_.left.end();
@@ -207,6 +208,10 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
     ++f.points;
     f.force_n += force_n;
     f.force_by_object[id] += force_n;
+    const btVector3& p_m =
+        c.ours_is_body0 ? c.point->getPositionWorldOnB() : c.point->getPositionWorldOnA();
+    f.contact_sum_m += Eigen::Vector3d(static_cast<double>(p_m.x()), static_cast<double>(p_m.y()),
+                                       static_cast<double>(p_m.z()));
   });
   double penetration_m = 0.0;
   std::string penetration_with;  // what an object penetrates deepest: finger, table, object, robot
@@ -272,6 +277,16 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
   push("right_points", right.points);
   push("left_object", pushed_hardest(left));
   push("right_object", pushed_hardest(right));
+  // Where on the object each finger touches: the centroid of its contact points.
+  for (const auto& [key, f] : {std::pair<const char*, const Finger*>{"left_contact_xyz_m", &left},
+                               {"right_contact_xyz_m", &right}}) {
+    if (f->points == 0) {
+      push(key, nullptr);
+      continue;
+    }
+    const Eigen::Vector3d m = f->contact_sum_m / f->points;
+    push(key, {q(m.x()), q(m.y()), q(m.z())});
+  }
   push("fingers_table_points", left.table_points + right.table_points);
   push("penetration_m", q(penetration_m));
   push("penetration_with", penetration_with);
