@@ -1,5 +1,6 @@
 // `ggtwin analyze RUN [--attempt N] [--json] [--html OUT] [--what-if SPEC] [--scenario F]`:
-// names the root cause of every failed attempt of a twin run (failure_classes.h),
+// names the root cause of every failed attempt of a twin run or of each member of a
+// suite's folder (failure_classes.h),
 // shows the evidence, and replays one attempt with one factor changed to see whether
 // the outcome flips (what_if_replay.h).
 #include <fstream>
@@ -7,11 +8,14 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include "analysis_page.h"
 #include "commands.h"
 #include "failure_classes.h"
+#include "ggtwin/atomic_file.h"
 #include "ggtwin/error.h"
+#include "html_text.h"
 #include "trial_records.h"
 #include "what_if_replay.h"
 
@@ -114,44 +118,137 @@ Json run_what_ifs(const std::filesystem::path& dir, const Json& record,
   return out;
 }
 
-int analyze(const AnalyzeArgs& a) {
-  const std::filesystem::path dir = a.run;
-  const std::vector<Json> records = read_trial_records(dir / "trials.jsonl");
-  const std::optional<std::filesystem::path> scenario =
-      a.scenario.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scenario);
-  if (!a.what_if.empty() && a.attempt.empty())
-    throw InputError("--what-if replays one attempt: give --attempt N");
-
-  std::vector<AnalysedAttempt> failed;
-  std::map<std::string, std::vector<std::string>> by_class;
-  for (const Json& r : records) {
-    if (r.value("success", false)) continue;
-    AnalysedAttempt x{r, read_evidence(dir, r), {}};
-    x.verdict = classify_failure(r, x.evidence.is_null() ? nullptr : &x.evidence);
-    by_class[x.verdict.cls].push_back(attempt_key(r));
-    failed.push_back(std::move(x));
-  }
-  Json summary = {{"run", dir.string()},
-                  {"attempts", records.size()},
-                  {"failed", failed.size()},
-                  {"classes", Json::array()}};
+// The class table of `failed` among `attempts`, with up to three examples a class.
+Json class_summary(const std::string& run, std::size_t attempts,
+                   const std::map<std::string, std::vector<std::string>>& by_class,
+                   std::size_t failed) {
+  Json summary = {
+      {"run", run}, {"attempts", attempts}, {"failed", failed}, {"classes", Json::array()}};
   for (const FailureClass& c : failure_classes()) {
     const auto it = by_class.find(c.id);
     const std::size_t n = it == by_class.end() ? 0 : it->second.size();
     Json examples = Json::array();
-    if (n > 0)
-      for (std::size_t i = 0; i < std::min<std::size_t>(3, n); ++i)
-        examples.push_back(it->second[i]);
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, n); ++i) examples.push_back(it->second[i]);
     summary["classes"].push_back({{"id", c.id},
                                   {"label", c.label},
                                   {"rule", c.rule},
                                   {"count", n},
-                                  {"share", failed.empty() ? 0.0 : double(n) / failed.size()},
+                                  {"share", failed == 0 ? 0.0 : double(n) / failed},
                                   {"examples", examples}});
   }
-  const std::size_t unexplained =
-      by_class.count("unexplained") ? by_class["unexplained"].size() : 0;
-  summary["unexplained_share"] = failed.empty() ? 0.0 : double(unexplained) / failed.size();
+  const auto it = by_class.find("unexplained");
+  summary["unexplained_share"] =
+      failed == 0 || it == by_class.end() ? 0.0 : double(it->second.size()) / failed;
+  return summary;
+}
+
+struct RunAnalysis {
+  std::vector<Json> records;
+  std::vector<AnalysedAttempt> failed;
+  std::map<std::string, std::vector<std::string>> by_class;  // attempt keys per class
+  Json summary;
+};
+
+RunAnalysis analyse_run(const std::filesystem::path& dir) {
+  RunAnalysis out;
+  out.records = read_trial_records(dir / "trials.jsonl");
+  for (const Json& r : out.records) {
+    if (r.value("success", false)) continue;
+    AnalysedAttempt x{r, read_evidence(dir, r), {}};
+    x.verdict = classify_failure(r, x.evidence.is_null() ? nullptr : &x.evidence);
+    out.by_class[x.verdict.cls].push_back(attempt_key(r));
+    out.failed.push_back(std::move(x));
+  }
+  out.summary = class_summary(dir.string(), out.records.size(), out.by_class, out.failed.size());
+  return out;
+}
+
+void print_class_table(const Json& summary) {
+  std::cout << summary["run"].get<std::string>() << ": " << summary["attempts"] << " attempts, "
+            << summary["failed"] << " failed\n";
+  std::cout << std::left << std::setw(40) << "class" << std::right << std::setw(6) << "count"
+            << std::setw(7) << "share"
+            << "  examples\n";
+  for (const Json& c : summary["classes"]) {
+    if (c["count"].get<std::size_t>() == 0) continue;
+    std::cout << std::left << std::setw(40) << c["label"].get<std::string>() << std::right
+              << std::setw(6) << c["count"].get<std::size_t>() << std::setw(6)
+              << std::lround(100.0 * c["share"].get<double>()) << "%  ";
+    for (const Json& e : c["examples"]) std::cout << e.get<std::string>() << " ";
+    std::cout << "\n";
+  }
+  std::cout << "unexplained: " << std::lround(100.0 * summary["unexplained_share"].get<double>())
+            << "%\n";
+}
+
+// A suite's folder (DIR/suite.json): each member analysed in its own folder, and the
+// classes over all of them; --html writes each member's page and an index over them.
+int analyze_suite(const AnalyzeArgs& a, const std::filesystem::path& dir) {
+  if (!a.attempt.empty() || !a.what_if.empty())
+    throw InputError(dir.string() + " is a suite: give --attempt and --what-if a member's folder");
+  std::ifstream in(dir / "suite.json");
+  const Json suite = Json::parse(in, nullptr, false);
+  if (suite.is_discarded() || !suite.contains("members") || !suite["members"].is_array())
+    throw InputError((dir / "suite.json").string() + ": not a suite record");
+  std::map<std::string, std::vector<std::string>> by_class;
+  std::size_t attempts = 0, failed = 0;
+  Json members = Json::array();
+  std::ostringstream index;
+  for (const Json& m : suite["members"]) {
+    const std::string folder = m.value("folder", m.value("name", ""));
+    if (folder.empty() || !std::filesystem::exists(dir / folder / "trials.jsonl")) continue;
+    RunAnalysis r = analyse_run(dir / folder);
+    attempts += r.records.size();
+    failed += r.failed.size();
+    for (const auto& [cls, keys] : r.by_class)
+      for (const std::string& k : keys) by_class[cls].push_back(folder + "/" + k);
+    if (!a.json) print_class_table(r.summary);
+    if (!a.html.empty()) {
+      write_analysis_page(dir / folder / "analysis.html", dir / folder, r.summary, r.failed);
+      index << "<li><a href='" << html_escape(folder) << "/analysis.html'>" << html_escape(folder)
+            << "</a>: " << r.failed.size() << " of " << r.records.size() << " failed</li>\n";
+    }
+    members.push_back(r.summary);
+  }
+  if (members.empty()) throw InputError(dir.string() + ": no member of the suite has run yet");
+  Json all = class_summary(dir.string(), attempts, by_class, failed);
+  if (a.json) {
+    all["members"] = members;
+    std::cout << all.dump(2) << "\n";
+  } else {
+    std::cout << "all members:\n";
+    print_class_table(all);
+  }
+  if (!a.html.empty()) {
+    std::ostringstream h;
+    h << "<!doctype html><html><head><meta charset='utf-8'><title>Failure analysis</title>"
+         "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-"
+         "collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}</style></head><body>"
+         "<h1>Why attempts failed: "
+      << html_escape(dir.string()) << "</h1><p>" << failed << " of " << attempts
+      << " attempts failed.</p><table><tr><th>class</th><th>count</th><th>share</th></tr>\n";
+    for (const Json& c : all["classes"])
+      h << "<tr><td>" << html_escape(c["label"].get<std::string>()) << "</td><td>" << c["count"]
+        << "</td><td>" << std::lround(100.0 * c["share"].get<double>()) << "%</td></tr>\n";
+    h << "</table><ul>\n" << index.str() << "</ul></body></html>\n";
+    write_text_atomically(a.html, h.str());
+    if (!a.json) std::cout << "wrote " << a.html << " and each member's analysis.html\n";
+  }
+  return 0;
+}
+
+int analyze(const AnalyzeArgs& a) {
+  const std::filesystem::path dir = a.run;
+  if (!std::filesystem::exists(dir / "trials.jsonl") && std::filesystem::exists(dir / "suite.json"))
+    return analyze_suite(a, dir);
+  const std::optional<std::filesystem::path> scenario =
+      a.scenario.empty() ? std::nullopt : std::optional<std::filesystem::path>(a.scenario);
+  if (!a.what_if.empty() && a.attempt.empty())
+    throw InputError("--what-if replays one attempt: give --attempt N");
+  const RunAnalysis run = analyse_run(dir);
+  const std::vector<Json>& records = run.records;
+  const std::vector<AnalysedAttempt>& failed = run.failed;
+  const Json& summary = run.summary;
 
   if (!a.attempt.empty()) {
     const auto [job, k] = parse_attempt(a.attempt);
@@ -218,21 +315,7 @@ int analyze(const AnalyzeArgs& a) {
       out["attempts_analysed"].push_back(verdict_json(x.record, x.verdict));
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << dir.string() << ": " << records.size() << " attempts, " << failed.size()
-              << " failed\n";
-    std::cout << std::left << std::setw(40) << "class" << std::right << std::setw(6) << "count"
-              << std::setw(7) << "share"
-              << "  examples\n";
-    for (const Json& c : summary["classes"]) {
-      if (c["count"].get<std::size_t>() == 0) continue;
-      std::cout << std::left << std::setw(40) << c["label"].get<std::string>() << std::right
-                << std::setw(6) << c["count"].get<std::size_t>() << std::setw(6)
-                << std::lround(100.0 * c["share"].get<double>()) << "%  ";
-      for (const Json& e : c["examples"]) std::cout << e.get<std::string>() << " ";
-      std::cout << "\n";
-    }
-    std::cout << "unexplained: " << std::lround(100.0 * summary["unexplained_share"].get<double>())
-              << "%\n";
+    print_class_table(summary);
   }
   if (!a.html.empty()) {
     write_analysis_page(a.html, dir, summary, failed);
@@ -248,7 +331,8 @@ void add_analyze_command(CLI::App& app, Runner& run) {
       "analyze",
       "Why each failed attempt of a twin run failed, with the evidence; what-if replays");
   auto args = std::make_shared<AnalyzeArgs>();
-  cmd->add_option("run", args->run, "The --out folder of a `ggtwin run`")->required();
+  cmd->add_option("run", args->run, "The --out folder of a `ggtwin run` (of a suite: every member)")
+      ->required();
   cmd->add_option("--attempt", args->attempt, "One attempt: job N, or J:K for clutter job J");
   cmd->add_flag("--json", args->json, "JSON on stdout");
   cmd->add_option("--html", args->html, "Write the analysis page (images in <stem>_files/)");

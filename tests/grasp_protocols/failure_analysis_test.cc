@@ -173,6 +173,31 @@ TEST(FailureAnalysisDocs, EveryClassTheToolKnowsIsDocumented) {
     EXPECT_NE(doc.find("| `" + c["id"].get<std::string>() + "` |"), std::string::npos) << c;
 }
 
+TEST(FailureAnalysisRuns, ASuitesFolderIsAnalysedMemberByMemberAndOverAll) {
+  const auto suite = write_scenario("analyze_suite",
+                                    "name: tiny\nsuite:\n"
+                                    "  - {scenario: ok.yaml, name: ok}\n"
+                                    "  - {scenario: late.yaml, name: late}\n");
+  const auto dir = suite.parent_path();
+  std::ofstream(dir / "ok.yaml") << blocks_scenario("static", "[open_loop]", 1);
+  std::ofstream(dir / "late.yaml")
+      << blocks_scenario("static", "[open_loop]", 1, "  max_attempt_s: 2.0\n");
+  const auto out = dir / "out";
+  ASSERT_EQ(run_ggtwin("run " + suite.string() + " --out " + out.string()).exit_code, 0);
+  const Json a = json_of(
+      run_ggtwin("analyze " + out.string() + " --json --html " + (out / "analysis.html").string()));
+  ASSERT_EQ(a["members"].size(), 2u) << a;
+  EXPECT_EQ(a["attempts"], 4);
+  EXPECT_EQ(a["failed"], 2) << a;
+  for (const Json& c : a["classes"])
+    if (c["id"] == "timeout") {
+      EXPECT_EQ(c["count"], 2) << c;
+    }
+  EXPECT_TRUE(std::filesystem::exists(out / "analysis.html"));
+  EXPECT_TRUE(std::filesystem::exists(out / "late" / "analysis.html"));
+  EXPECT_EQ(run_ggtwin("analyze " + out.string() + " --attempt 0").exit_code, 2);
+}
+
 TEST_F(FailureAnalysis, ThePageShowsEachFailureWithItsTimeline) {
   const Json w = replay(0, "offset_mm=80,0");
   const std::filesystem::path dir = w["replay_dir"].get<std::string>();
