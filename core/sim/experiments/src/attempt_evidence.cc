@@ -157,6 +157,13 @@ AttemptEvidence::AttemptEvidence(const PhysicsWorld& world, const FingerBodies& 
                         {"friction", q(o.body->getFriction())}});
   }
   columns_ = Json::object();
+  // The constraint solver's settings: Bullet's multibody world does not report the
+  // iterations each step used (its per-island analytics stay empty), so the evidence
+  // states the cap and the residual at which the solver may stop earlier.
+  auto& dynamics = const_cast<PhysicsWorld&>(world).dynamics();  // reading settings only
+  solver_ = {{"iterations_cap", dynamics.getSolverInfo().m_numIterations},
+             {"residual_threshold",
+              static_cast<double>(dynamics.getSolverInfo().m_leastSquaresResidualThreshold)}};
   // Bullet's contact friction is the product of the two bodies' (its default combiner).
   if (!fingers.left.empty()) finger_friction_ = q(fingers.left.front()->getFriction());
 }
@@ -296,6 +303,11 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
   } else {
     push("target", nullptr);
   }
+  // The candidate the controller tracks, in the pixels of the frame it last used.
+  if (command.target_px)
+    push("target_px", {q(command.target_px->u_px), q(command.target_px->v_px)});
+  else
+    push("target_px", nullptr);
   push("focus_object", focus);
   if (focus_obj != nullptr) {
     const Eigen::Vector3d o = focus_obj->T_base_object.translation();
@@ -326,11 +338,9 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
 }
 
 Json AttemptEvidence::to_json() const {
-  return {{"cycles", cycles_},
-          {"finger_friction", finger_friction_},
-          {"objects", objects_},
-          {"stages", stages_},
-          {"series", columns_}};
+  return {{"cycles", cycles_}, {"finger_friction", finger_friction_},
+          {"solver", solver_}, {"objects", objects_},
+          {"stages", stages_}, {"series", columns_}};
 }
 
 }  // namespace ggtwin::sim

@@ -58,6 +58,7 @@ class AttemptEvidence {
   std::map<int, Eigen::Isometry3d> T_finger_object_at_lift_;
   nlohmann::json objects_;
   double finger_friction_ = 0.0;
+  nlohmann::json solver_;
   nlohmann::json columns_;
   std::vector<nlohmann::json> stages_;
   AttemptStage last_stage_ = AttemptStage::done;
