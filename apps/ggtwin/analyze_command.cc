@@ -79,11 +79,12 @@ Json run_what_ifs(const std::filesystem::path& dir, const Json& record,
                   const std::optional<std::filesystem::path>& scenario, bool quiet) {
   Json out = Json::array();
   const bool was = record.value("success", false);
+  const ReplaySource source(dir, scenario);
   int done = 0;
   for (const WhatIfChange& c : changes) {
     if (!quiet)
       std::cerr << "what-if " << ++done << "/" << changes.size() << ": " << c.spec << " ...\n";
-    const Replay rp = replay_attempt(dir, record, c, scenario);
+    const Replay rp = source.replay(record, c);
     const bool now = rp.record.value("success", false);
     Json e = {{"what_if", c.spec},   {"size", c.size},
               {"success", now},      {"outcome", rp.record.value("outcome", "")},

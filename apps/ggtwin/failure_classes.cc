@@ -123,82 +123,89 @@ FailureVerdict verdict(const char* cls, std::string detail, double t_s, bool evi
   return {cls, std::move(detail), t_s, evidence};
 }
 
-// The rules that read the per-cycle evidence, in the attempt's order; nullopt: none fired.
-std::optional<FailureVerdict> from_evidence(const Json& rec, const Json& ev, bool before_close) {
+// The evidence's rules up to the fingers closing (pushed or tipped, then approach
+// collision); nullopt: none fired.
+std::optional<FailureVerdict> before_closing(const Json& rec, const Json& ev) {
   const Series s(ev);
   const double t_close = stage_start(ev, "close");
   const double t_lift = stage_start(ev, "lift");
   const double t_moved = rec.contains("movement") ? num(rec["movement"], "at_s", -1.0) : -1.0;
-  if (before_close) {
-    // Pushed or tipped before closing (whatever touched it first): the target's pose
-    // against where it stood when the grasp was chosen (after the experiment's own
-    // movement, if any).
-    std::optional<std::array<double, 3>> ref;
-    for (std::size_t i = 0; i < s.n; ++i) {
-      const double t = s.t(i);
-      if (t_close >= 0 && t >= t_close) break;
-      const auto x = s.at("focus_xyz_m", i, 0), y = s.at("focus_xyz_m", i, 1),
-                 tilt = s.at("focus_tilt_rad", i);
-      if (!x || !y || !tilt) continue;
-      if (t_moved >= 0 && t <= t_moved + 0.05) continue;
-      if (!ref) {
-        ref = std::array<double, 3>{*x, *y, *tilt};
-        continue;
-      }
-      const double moved = std::hypot(*x - (*ref)[0], *y - (*ref)[1]);
-      const double tipped = *tilt - (*ref)[2];
-      if (moved > kPushed_m || tipped > kTipped_rad) {
-        std::string by;
-        for (const char* f : {"left", "right"}) {
-          const std::string key = std::string(f) + "_points";
-          for (std::size_t k = 0; k <= i; ++k)
-            if (s.at(key.c_str(), k).value_or(0) > 0) {
-              by = std::string(" by the ") + f + " finger";
-              break;
-            }
-          if (!by.empty()) break;
-        }
-        return verdict("pushed_or_tipped",
-                       (moved > kPushed_m ? "moved " + mm(moved)
-                                          : "tipped " + fixed(tipped * 57.2958, 0) + " deg") +
-                           by + " before the fingers closed",
-                       t, true);
-      }
+  // Pushed or tipped before closing (whatever touched it first): the target's pose
+  // against where it stood when the grasp was chosen (after the experiment's own
+  // movement, if any).
+  std::optional<std::array<double, 3>> ref;
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const double t = s.t(i);
+    if (t_close >= 0 && t >= t_close) break;
+    const auto x = s.at("focus_xyz_m", i, 0), y = s.at("focus_xyz_m", i, 1),
+               tilt = s.at("focus_tilt_rad", i);
+    if (!x || !y || !tilt) continue;
+    if (t_moved >= 0 && t <= t_moved + 0.05) continue;
+    if (!ref) {
+      ref = std::array<double, 3>{*x, *y, *tilt};
+      continue;
     }
-    // Otherwise a finger touching anything before the fingers close on it is a
-    // collision on the way in.
-    // Until the fingers have closed 2 mm from the width they came down at, a contact
-    // came from the descent, not from the grip (the controller may switch to closing
-    // in the very cycle a finger lands).
-    double open_w = 0.0;
-    for (std::size_t i = 0; i < s.n && (t_close < 0 || s.t(i) < t_close); ++i)
-      open_w = s.at("width_m", i).value_or(open_w);
-    for (std::size_t i = 0; i < s.n; ++i) {
-      const double t = s.t(i);
-      if (t_lift >= 0 && t >= t_lift) break;
-      if (t_close >= 0 && t >= t_close && s.at("width_m", i).value_or(0.0) < open_w - 0.002) break;
+    const double moved = std::hypot(*x - (*ref)[0], *y - (*ref)[1]);
+    const double tipped = *tilt - (*ref)[2];
+    if (moved > kPushed_m || tipped > kTipped_rad) {
+      std::string by;
       for (const char* f : {"left", "right"}) {
-        const std::string side(f);
-        if (s.at((side + "_points").c_str(), i).value_or(0) > 0) {
-          const int id = static_cast<int>(s.at((side + "_object").c_str(), i).value_or(-1));
-          const int focus = static_cast<int>(s.at("focus_object", i).value_or(-1));
-          const Json* o = object_facts(ev, id);
-          const std::string name = o ? o->value("name", "?") : "?";
-          const double n = s.at((side + "_force_n").c_str(), i).value_or(0);
-          return verdict(
-              "approach_collision",
-              side + " finger lands on " +
-                  (id == focus ? "the target (" + name + ")" : "another object (" + name + ")") +
-                  " before the fingers close (" + fixed(n, 0) + " N)",
-              t, true);
-        }
+        const std::string key = std::string(f) + "_points";
+        for (std::size_t k = 0; k <= i; ++k)
+          if (s.at(key.c_str(), k).value_or(0) > 0) {
+            by = std::string(" by the ") + f + " finger";
+            break;
+          }
+        if (!by.empty()) break;
       }
-      if (s.at("fingers_table_points", i).value_or(0) > 0)
-        return verdict("approach_collision", "a finger meets the table before the fingers close", t,
-                       true);
+      return verdict("pushed_or_tipped",
+                     (moved > kPushed_m ? "moved " + mm(moved)
+                                        : "tipped " + fixed(tipped * 57.2958, 0) + " deg") +
+                         by + " before the fingers closed",
+                     t, true);
     }
-    return std::nullopt;
   }
+  // Otherwise a finger touching anything before the fingers close on it is a
+  // collision on the way in.
+  // Until the fingers have closed 2 mm from the width they came down at, a contact
+  // came from the descent, not from the grip (the controller may switch to closing
+  // in the very cycle a finger lands).
+  double open_w = 0.0;
+  for (std::size_t i = 0; i < s.n && (t_close < 0 || s.t(i) < t_close); ++i)
+    open_w = s.at("width_m", i).value_or(open_w);
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const double t = s.t(i);
+    if (t_lift >= 0 && t >= t_lift) break;
+    if (t_close >= 0 && t >= t_close && s.at("width_m", i).value_or(0.0) < open_w - 0.002) break;
+    for (const char* f : {"left", "right"}) {
+      const std::string side(f);
+      if (s.at((side + "_points").c_str(), i).value_or(0) > 0) {
+        const int id = static_cast<int>(s.at((side + "_object").c_str(), i).value_or(-1));
+        const int focus = static_cast<int>(s.at("focus_object", i).value_or(-1));
+        const Json* o = object_facts(ev, id);
+        const std::string name = o ? o->value("name", "?") : "?";
+        const double n = s.at((side + "_force_n").c_str(), i).value_or(0);
+        return verdict(
+            "approach_collision",
+            side + " finger lands on " +
+                (id == focus ? "the target (" + name + ")" : "another object (" + name + ")") +
+                " before the fingers close (" + fixed(n, 0) + " N)",
+            t, true);
+      }
+    }
+    if (s.at("fingers_table_points", i).value_or(0) > 0)
+      return verdict("approach_collision", "a finger meets the table before the fingers close", t,
+                     true);
+  }
+  return std::nullopt;
+}
+
+// The evidence's rules from the fingers closing on (solver artefact, contacts at the
+// lift, grip, slip, drop); nullopt: none fired.
+std::optional<FailureVerdict> from_closing(const Json& rec, const Json& ev) {
+  const Series s(ev);
+  const double t_close = stage_start(ev, "close");
+  const double t_lift = stage_start(ev, "lift");
   // Solver artefacts while the hand works the object: from closing on, while a finger
   // still touches it (an object dropped onto the table sinks into it on impact, after
   // the failure, not as its cause).
@@ -355,8 +362,8 @@ FailureVerdict classify_failure(const Json& rec, const Json* ev) {
                    -1, false);
   }
   if (ev != nullptr) {
-    if (auto v = from_evidence(rec, *ev, true)) return *v;
-    if (auto v = from_evidence(rec, *ev, false)) return *v;
+    if (auto v = before_closing(rec, *ev)) return *v;
+    if (auto v = from_closing(rec, *ev)) return *v;
   }
   // Without evidence (or where it said nothing decisive): the lift test's own findings.
   const Json& lift = rec.contains("lift") ? rec["lift"] : Json();

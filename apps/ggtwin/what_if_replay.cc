@@ -114,48 +114,74 @@ Json replay_comparable(const Json& record) {
   return r;
 }
 
-Replay replay_attempt(const std::filesystem::path& run_dir, const Json& record,
-                      const WhatIfChange& change,
-                      const std::optional<std::filesystem::path>& scenario_file) {
-  if (std::filesystem::exists(run_dir / "what_if.json"))
-    throw InputError(run_dir.string() +
-                     " is itself a what-if replay (what_if.json): replay the original run, whose "
-                     "plan it shares");
-  const Json run = read_json(run_dir / "run.json");
+namespace {
+
+std::filesystem::path scenario_of(const std::filesystem::path& run_dir, const Json& run,
+                                  const std::optional<std::filesystem::path>& scenario_file) {
   const std::filesystem::path file =
       scenario_file ? *scenario_file
                     : std::filesystem::path(run.value("scenario_file", std::string{}));
   if (file.empty() || !std::filesystem::exists(file))
-    throw InputError(file.string() + ": the run's scenario is not there (give --scenario FILE)");
-  const Scenario scenario = load_scenario(file);
-  const PluginRegistry registry = PluginRegistry::discover();
-  check_plugins_available(scenario, registry);
-  RunOptions o;
-  o.seed = run.at("seed").get<std::uint64_t>();
-  o.trials = run.at("trials").get<std::int64_t>();
-  for (const Json& name : run.at("objects")) {
-    const std::string n = name.get<std::string>();
-    o.objects.push_back(n.substr(n.find('/') + 1));
+    throw InputError(file.string() + ": the scenario of " + run_dir.string() +
+                     " is not there (give --scenario FILE)");
+  return file;
+}
+
+Json run_record(const std::filesystem::path& run_dir) {
+  if (std::filesystem::exists(run_dir / "what_if.json"))
+    throw InputError(run_dir.string() +
+                     " is itself a what-if replay (what_if.json): replay the original run, whose "
+                     "plan it shares");
+  Json run = read_json(run_dir / "run.json");
+  if (!run.is_object() || !run.contains("seed") || !run["seed"].is_number_unsigned() ||
+      !run.contains("trials") || !run["trials"].is_number_integer() || !run.contains("objects") ||
+      !run["objects"].is_array())
+    throw InputError((run_dir / "run.json").string() +
+                     ": not a twin run's plan (seed, trials, objects)");
+  return run;
+}
+
+}  // namespace
+
+ReplaySource::ReplaySource(const std::filesystem::path& run_dir,
+                           const std::optional<std::filesystem::path>& scenario_file)
+    : run_dir_(run_dir),
+      run_(run_record(run_dir)),
+      scenario_file_(scenario_of(run_dir, run_, scenario_file)),
+      scenario_(load_scenario(scenario_file_)),
+      registry_(PluginRegistry::discover()) {
+  check_plugins_available(scenario_, registry_);
+  plan_.seed = run_["seed"].get<std::uint64_t>();
+  plan_.trials = run_["trials"].get<std::int64_t>();
+  for (const Json& name : run_["objects"]) {
+    const std::string n = name.is_string() ? name.get<std::string>() : std::string{};
+    plan_.objects.push_back(n.substr(n.find('/') + 1));
   }
-  o.threads = 1;
-  o.evidence = EvidenceRecording::all;
-  o.only_job = record.at("job").get<std::int64_t>();
+  plan_.threads = 1;
+  plan_.evidence = EvidenceRecording::all;
+}
+
+Replay ReplaySource::replay(const Json& record, const WhatIfChange& change) const {
+  if (!record.contains("job") || !record["job"].is_number_integer())
+    throw InputError(run_dir_.string() + ": a record without its job cannot be replayed");
+  RunOptions o = plan_;
+  o.only_job = record["job"].get<std::int64_t>();
   o.what_if_attempt = record.value("attempt_in_run", 0);
   o.what_if = change.change;
-  o.out_dir = run_dir / "what_if" / (attempt_key(record) + "_" + slug(change.spec));
+  o.out_dir = run_dir_ / "what_if" / (attempt_key(record) + "_" + slug(change.spec));
   std::filesystem::remove_all(o.out_dir);
   std::ostringstream sink;  // the replay's table says nothing the caller wants
-  run_scenario(scenario, registry, o, sink);
+  run_scenario(scenario_, registry_, o, sink);
   write_text_atomically(
       o.out_dir / "what_if.json",
-      Json{{"what_if", change.spec}, {"of", run_dir.string()}, {"attempt", attempt_key(record)}}
+      Json{{"what_if", change.spec}, {"of", run_dir_.string()}, {"attempt", attempt_key(record)}}
               .dump(2) +
           "\n");
-  Json a = run, b = read_json(o.out_dir / "run.json");
+  Json a = run_, b = read_json(o.out_dir / "run.json");
   a.erase("scenario_file");
   b.erase("scenario_file");
   if (a != b)
-    throw InputError(file.string() + " no longer plans the run in " + run_dir.string() +
+    throw InputError(scenario_file_.string() + " no longer plans the run in " + run_dir_.string() +
                      " (its objects, controllers, sigmas or jobs changed); a replay would not be "
                      "the same attempt");
   for (Json& r : read_trial_records(o.out_dir / "trials.jsonl"))

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "ggtwin/plugin_registry.h"
 #include "ggtwin/protocol.h"
+#include "ggtwin/scenario.h"
 
 namespace ggtwin::cli {
 
@@ -31,13 +33,27 @@ struct Replay {
   std::filesystem::path dir;  // where the replay's run went (RUN/what_if/...)
 };
 
-// Replays the attempt `record` of the run in `run_dir` with `change`, into
-// RUN/what_if/<attempt>_<spec>/ (replaced if there; what_if.json there says what it
-// is). `scenario_file` overrides the one run.json names. A scenario that no longer
-// plans the same run, or a run folder that is itself a replay, is an InputError.
-Replay replay_attempt(const std::filesystem::path& run_dir, const nlohmann::json& record,
-                      const WhatIfChange& change,
-                      const std::optional<std::filesystem::path>& scenario_file);
+// What every replay of one run shares, read once: its run.json (the plan's seed,
+// trials and objects), its scenario (run.json's, or `scenario_file`) and the plugins.
+// A run folder that is itself a replay, a missing scenario or a run.json without the
+// plan is an InputError.
+class ReplaySource {
+ public:
+  ReplaySource(const std::filesystem::path& run_dir,
+               const std::optional<std::filesystem::path>& scenario_file);
+  // Replays the attempt `record` with `change` into RUN/what_if/<attempt>_<spec>/
+  // (replaced if there; what_if.json there says what it is). A scenario that no
+  // longer plans the same run is an InputError.
+  [[nodiscard]] Replay replay(const nlohmann::json& record, const WhatIfChange& change) const;
+
+ private:
+  std::filesystem::path run_dir_;
+  nlohmann::json run_;
+  std::filesystem::path scenario_file_;
+  Scenario scenario_;
+  PluginRegistry registry_;
+  RunOptions plan_;  // seed, trials and objects of the run
+};
 
 // The record without what may differ between runs of the same attempt (timing, the
 // replay's own keys): equal for a faithful replay.

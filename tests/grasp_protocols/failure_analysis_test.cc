@@ -227,6 +227,14 @@ TEST_F(FailureAnalysis, BadInputExitsTwoWithOneLine) {
   const auto again =
       run_ggtwin("analyze " + w["replay_dir"].get<std::string>() + " --attempt 0 --what-if none");
   EXPECT_EQ(again.exit_code, 2) << again.output;
+  // A run.json without the plan cannot be replayed: said, not a crash.
+  const auto planless = scratch_dir("analyze_bad_plan");
+  std::filesystem::copy(run_dir(), planless / "run", std::filesystem::copy_options::recursive);
+  std::ofstream(planless / "run" / "run.json") << "{\"seed\": \"one\"}";
+  const auto p =
+      run_ggtwin("analyze " + (planless / "run").string() + " --attempt 0 --what-if none");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("run.json"), std::string::npos) << p.output;
   // A torn evidence file is named, not a crash.
   const auto bad = scratch_dir("analyze_bad_evidence");
   std::filesystem::copy(run_dir(), bad / "run", std::filesystem::copy_options::recursive);
