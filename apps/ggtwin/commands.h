@@ -27,5 +27,7 @@ void add_compare_command(CLI::App& app, Runner& run);
 void add_bench_train(CLI::App* bench, Runner& run);
 // `ggtwin analyze`: failed attempts' root causes and what-if replays.
 void add_analyze_command(CLI::App& app, Runner& run);
+// `ggtwin label`: the operator's outcomes of a real run's attempts, afterwards.
+void add_label_command(CLI::App& app, Runner& run);
 
 }  // namespace ggtwin::cli

@@ -365,6 +365,23 @@ FailureVerdict classify_failure(const Json& rec, const Json* ev) {
     if (auto v = before_closing(rec, *ev)) return *v;
     if (auto v = from_closing(rec, *ev)) return *v;
   }
+  // A real attempt keeps no physics: the operator's word (and note), else the gripper's
+  // width after the lift against its closed-empty width.
+  if (rec.value("rig", "") == "real") {
+    const std::string note =
+        rec.contains("operator") ? str(rec["operator"], "note") : std::string();
+    const std::string said = note.empty() ? std::string() : " (\"" + note + "\")";
+    const Json& gc = rec.contains("gripper_check") ? rec["gripper_check"] : Json();
+    if (outcome == "dropped")
+      return verdict("dropped", "the operator saw it dropped" + said, -1, false);
+    if (outcome == "collision")
+      return verdict("approach_collision", "the operator saw a collision" + said, -1, false);
+    if (outcome == "missed")
+      return verdict("no_contact",
+                     "the fingers closed to " + mm(num(gc, "width_m", 0)) +
+                         " (empty: " + mm(num(gc, "closed_empty_width_m", 0)) + ")" + said,
+                     -1, false);
+  }
   // Without evidence (or where it said nothing decisive): the lift test's own findings.
   const Json& lift = rec.contains("lift") ? rec["lift"] : Json();
   if (outcome == "no object touches the fingers")

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   ggtwin::cli::add_datagen_command(app, run);
   ggtwin::cli::add_compare_command(app, run);
   ggtwin::cli::add_analyze_command(app, run);
+  ggtwin::cli::add_label_command(app, run);
 
   try {
     app.parse(argc, argv);

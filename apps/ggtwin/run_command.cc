@@ -1,6 +1,7 @@
 // `ggtwin run SCENARIO.yaml [--out DIR] [--seed S] [--trials N] [--threads T]
-// [--objects LIST] [--record failed|all|none]`: validates and runs a scenario, or each member of a
-// suite file (a YAML map with `suite:`, e.g. apps/scenarios/paper.yaml) into DIR/<member>/.
+// [--objects LIST] [--record failed|all|none] [--operator]`: validates and runs a scenario, or each
+// member of a suite file (a YAML map with `suite:`, e.g. apps/scenarios/paper.yaml) into
+// DIR/<member>/.
 #include <iostream>
 
 #include "commands.h"
@@ -21,6 +22,7 @@ struct RunArgs {
   int threads = 0;
   std::string objects;
   std::string record = "failed";
+  bool ask_operator = false;
 };
 
 std::vector<std::string> split_names(const std::string& list) {
@@ -53,6 +55,9 @@ void add_run_command(CLI::App& app, Runner& run) {
   cmd->add_option("--record", args->record,
                   "Per-cycle evidence for `ggtwin analyze` (DIR/evidence/): failed, all or none")
       ->check(CLI::IsMember({"failed", "all", "none"}));
+  cmd->add_flag("--operator", args->ask_operator,
+                "Real rigs: ask the operator each attempt's outcome on the terminal "
+                "(held/dropped/missed/collision and a note)");
   cmd->callback([&run, args] {
     run = [args] {
       RunOptions options;
@@ -62,6 +67,7 @@ void add_run_command(CLI::App& app, Runner& run) {
       options.trials = args->trials;
       options.threads = args->threads;
       options.objects = split_names(args->objects);
+      options.ask_operator = args->ask_operator;
       options.evidence = args->record == "all"    ? EvidenceRecording::all
                          : args->record == "none" ? EvidenceRecording::none
                                                   : EvidenceRecording::failed;

@@ -30,7 +30,9 @@ add_dependencies(hardware_sdk_tests fake_realsense2 fake_kinova ggtwin_plugin_re
                  ggtwin_plugin_kinova_arm ggtwin_plugin_kinova_gripper ggtwin
                  ggtwin_plugin_kinematic_world ggtwin_plugin_kinematic_arm
                  ggtwin_plugin_kinematic_gripper ggtwin_plugin_file_camera
-                 ggtwin_plugin_nearest_surface_detector ggtwin_plugin_open_loop)
+                 ggtwin_plugin_nearest_surface_detector ggtwin_plugin_open_loop
+                 ggtwin_plugin_sim_world ggtwin_plugin_sim_camera ggtwin_plugin_sim_arm
+                 ggtwin_plugin_sim_gripper ggtwin_plugin_ggcnn ggtwin_plugin_closed_loop)
 foreach(ros_plugin ros_camera ros_arm ros_gripper)
   if(TARGET ggtwin_plugin_${ros_plugin})
     add_dependencies(hardware_sdk_tests ggtwin_plugin_${ros_plugin})

@@ -3,7 +3,9 @@
 // Mico's control period) and fingers likewise, so motion depends on points sent, not on
 // wall time. Error injection by environment variables read at InitAPI:
 // FAKE_KINOVA_INIT_RC (InitAPI's return code), FAKE_KINOVA_SEND_FAIL_AFTER (points
-// accepted before SendBasicTrajectory returns an error code).
+// accepted before SendBasicTrajectory returns an error code). An object between the
+// fingers: FAKE_KINOVA_HOLD_UNITS (where it stops them) and FAKE_KINOVA_HOLD_PATTERN
+// ("10": the first close below 0.2 m holds, the second closes on nothing, repeating).
 // Test introspection: fake_kinova_stats().
 #include <algorithm>
 #include <cstdlib>
@@ -35,6 +37,12 @@ namespace {
 std::mutex g_mutex;
 FakeKinovaStats g_stats{};
 long g_send_fail_after = -1;
+float g_hold_units = -1.0f;  // < 0: nothing ever between the fingers
+std::string g_hold_pattern = "1";
+long g_closes = 0;  // closes begun below the hold height
+float g_last_rate = 0.0f;
+bool g_holding = false;
+constexpr float kHoldBelowZ = 0.2f;
 
 int env_int(const char* name, int fallback) {
   const char* v = std::getenv(name);
@@ -54,6 +62,12 @@ FAKE_API int InitAPI() {
   std::lock_guard lock(g_mutex);
   const int rc = env_int("FAKE_KINOVA_INIT_RC", ggtwin::kinova::kNoErrorKinova);
   g_send_fail_after = env_int("FAKE_KINOVA_SEND_FAIL_AFTER", -1);
+  g_hold_units = static_cast<float>(env_int("FAKE_KINOVA_HOLD_UNITS", -1));
+  const char* pattern = std::getenv("FAKE_KINOVA_HOLD_PATTERN");
+  g_hold_pattern = pattern != nullptr && *pattern != '\0' ? pattern : "1";
+  g_closes = 0;
+  g_last_rate = 0.0f;
+  g_holding = false;
   g_stats = FakeKinovaStats{};
   g_stats.pose[2] = 0.4f;         // the tool starts 40 cm above the base
   g_stats.pose[3] = 3.14159265f;  // pointing down
@@ -94,8 +108,19 @@ FAKE_API int SendBasicTrajectory(TrajectoryPoint point) {
     zero = zero && v[i] == 0.0f;
   }
   if (point.Position.HandMode == ggtwin::kinova::kVelocityMode) {
-    g_stats.fingers =
-        std::clamp(g_stats.fingers + point.Position.Fingers.Finger1 * 0.01f, 0.0f, 6400.0f);
+    const float rate = point.Position.Fingers.Finger1;
+    // A close begins where the fingers start closing (1 unit/s: above a settled
+    // position loop's dither) with the tool low enough to reach an object.
+    if (rate > 1.0f && g_last_rate <= 1.0f && g_hold_units >= 0.0f &&
+        g_stats.pose[2] < kHoldBelowZ) {
+      g_holding = g_hold_pattern[static_cast<std::size_t>(g_closes) % g_hold_pattern.size()] == '1';
+      ++g_closes;
+    }
+    g_last_rate = rate;
+    float next = std::clamp(g_stats.fingers + rate * 0.01f, 0.0f, 6400.0f);
+    if (g_holding && next > g_hold_units) next = std::max(g_stats.fingers, g_hold_units);
+    if (rate < 0.0f && next < g_hold_units - 200.0f) g_holding = false;  // opened: it is out
+    g_stats.fingers = next;
   }
   ++g_stats.points;
   if (zero) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <istream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -49,6 +50,12 @@ struct RunOptions {
   std::optional<std::int64_t> only_job;
   int what_if_attempt = 0;
   WhatIf what_if;
+  // Real rigs (a scenario without a world): the operator confirms each placement on
+  // `operator_in` (null: standard input), prompted on `operator_out` (null: standard
+  // error), and with `ask_operator` (--operator) also says each attempt's outcome.
+  std::istream* operator_in = nullptr;
+  std::ostream* operator_out = nullptr;
+  bool ask_operator = false;
 };
 
 struct RunContext {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "attempt_evidence.h"
+#include "attempt_record.h"
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/control_loop.h"
 #include "ggtwin/error.h"
@@ -26,17 +27,6 @@ namespace ggtwin::sim {
 namespace {
 
 using Json = nlohmann::json;
-using SteadyTime = std::chrono::steady_clock;
-
-double seconds_since(SteadyTime::time_point t0) {
-  return std::chrono::duration<double>(SteadyTime::now() - t0).count();
-}
-
-Json pose_json(const Eigen::Isometry3d& T) {
-  const Eigen::Vector3d p = T.translation();
-  const Eigen::Quaterniond q(T.linear());
-  return {{"xyz_m", {p.x(), p.y(), p.z()}}, {"quat_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
 
 Json placement_json(const PhysicsWorld& world) {
   Json out = Json::array();
@@ -48,8 +38,6 @@ Json placement_json(const PhysicsWorld& world) {
          {"in_workspace", world.workspace().contains(o.T_base_object.translation().head<2>())}});
   return out;
 }
-
-Json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 Json objects_xyz(const PhysicsWorld& world) {
   Json out = Json::object();
@@ -63,36 +51,6 @@ bool projects_into(const DepthFrame& frame, const Eigen::Vector3d& p_base) {
   const Eigen::Vector2d uv = frame.intrinsics.project(p);
   return uv.x() >= 0 && uv.y() >= 0 && uv.x() < frame.intrinsics.width &&
          uv.y() < frame.intrinsics.height;
-}
-
-// What the detector's checks said of the candidate the controller's target is nearest
-// to in the frame it decided on (a closed loop's target is a moving average of them),
-// and how many of that frame's candidates fit. Null where the detector checks nothing.
-Json detector_check_json(const Detection& d, const ImageGrasp& target_px) {
-  if (d.checks.size() != d.image_grasps.size() || d.checks.empty()) return nullptr;
-  std::size_t best = 0;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  int fitting = 0;
-  for (std::size_t i = 0; i < d.image_grasps.size(); ++i) {
-    const double du = d.image_grasps[i].u_px - target_px.u_px;
-    const double dv = d.image_grasps[i].v_px - target_px.v_px;
-    if (du * du + dv * dv < best_d2) {
-      best_d2 = du * du + dv * dv;
-      best = i;
-    }
-    fitting += d.checks[i].verdict == GraspVerdict::fits;
-  }
-  const GraspCheck& c = d.checks[best];
-  // JSON has no NaN or infinity: null for not measured, for nothing under a finger.
-  const auto finite = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-  return {{"check", to_string(c.verdict)},
-          {"object_extent_m", finite(c.object_extent_m)},
-          {"finger_excess_m", finite(c.finger_excess_m)},
-          {"finger_grip_m", finite(c.finger_grip_m)},
-          {"candidate", best},
-          {"distance_px", std::sqrt(best_d2)},
-          {"candidates", d.image_grasps.size()},
-          {"candidates_fit", fitting}};
 }
 
 int nearest_object(const PhysicsWorld& world, const Eigen::Vector3d& p) {
@@ -256,9 +214,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   const double t0 = world.clock().now_s();
   std::optional<AttemptEvidence> evidence;
   if (ctx.evidence != EvidenceRecording::none) evidence.emplace(world, fingers, t0);
-  int frames = 0, detections = 0, unusable = 0;
-  double detect_ms = 0.0;
-  std::map<std::string, double> detect_stage_ms;  // summed over the attempt's detections
+  DecisionWatch watch;
   AttemptStage stage = AttemptStage::approach;
   std::string phase;
   Json phases = Json::array();
@@ -266,13 +222,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   bool moved = false, fcl_checked = false;
   LiftTest lift_test;
   std::string gave_up;
-  std::optional<DepthFrame> decision_frame;
-  std::optional<ImageGrasp> decision_px;
-  Json decision_check;
-  std::optional<WorldGrasp> target;
   Json hints = Json::array();
   double min_tool_z = rig.arm().T_base_tool().translation().z();
-  std::optional<DepthFrame> last_frame;
   LiftGripWatch grip_watch;
   const auto watch_grip = [&] {
     const GripperState gs = rig.gripper().state();
@@ -291,7 +242,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
         world.perturb_object(o.id, T1.translation() - o.T_base_object.translation(),
                              Eigen::AngleAxisd(movement->rotation_rad, Eigen::Vector3d::UnitZ()));
         moved_objects.push_back(o.name);
-        if (last_frame && !projects_into(*last_frame, T1.translation()))
+        if (watch.last_frame && !projects_into(*watch.last_frame, T1.translation()))
           hints.push_back("object moved out of view: " + o.name);
       }
       moved = true;
@@ -304,26 +255,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     }
     CycleReport r = loop.cycle();
     min_tool_z = std::min(min_tool_z, rig.arm().T_base_tool().translation().z());
-    if (r.new_frame) {
-      ++frames;
-      last_frame = r.frame;
-    }
-    if (!r.detection_error.empty()) ++unusable;
-    if (r.detection) {
-      ++detections;
-      for (const auto& [name, ms] : r.detection->stage_ms) {
-        if (name == "total")
-          detect_ms += ms;
-        else
-          detect_stage_ms[name] += ms;
-      }
-      if (r.command.target_px) {
-        decision_frame = r.frame;
-        decision_px = r.command.target_px;
-        decision_check = detector_check_json(*r.detection, *r.command.target_px);
-      }
-    }
-    if (r.command.target) target = r.command.target;
+    watch.observe(r);
+    const std::optional<WorldGrasp>& target = watch.target;
     if (evidence)
       evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command, target);
     // The target is final once the controller stops looking: check its approach then,
@@ -395,7 +328,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
       const CycleReport r = loop.cycle();
       watch_grip();
       if (evidence)
-        evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command, target);
+        evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command,
+                         watch.target);
     }
   }
   AttemptState out;
@@ -423,35 +357,10 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   rec["success"] = out.success;
   rec["outcome"] = outcome;
   rec["hints"] = hints;
-  if (target) {
-    Json g = {{"position_m", vec_json(target->position_m)},
-              {"angle_rad", target->angle_rad},
-              {"width_m", target->width_m},
-              {"quality", target->quality}};
-    if (decision_px)
-      g["pixel"] = {{"u_px", decision_px->u_px},
-                    {"v_px", decision_px->v_px},
-                    {"angle_rad", decision_px->angle_rad},
-                    {"width_px", decision_px->width_px}};
-    if (decision_frame) {
-      g["frame_T_base_camera"] = pose_json(decision_frame->T_base_camera);
-      g["frame_time_s"] = decision_frame->stamp_s - t0;
-      if (decision_px) {
-        const DepthImage& d = decision_frame->image;
-        const int u = static_cast<int>(decision_px->u_px), v = static_cast<int>(decision_px->v_px);
-        if (u >= 0 && v >= 0 && u < d.width && v < d.height) {
-          const float z = d.at(v, u);
-          g["frame_depth_at_pixel_m"] = std::isfinite(z) ? Json(z) : Json(nullptr);
-        }
-      }
-    }
-    const int nearest = nearest_object(world, target->position_m);
-    g["nearest_object"] = object_name(world, nearest);
-    if (!decision_check.is_null()) g["detector_check"] = decision_check;
-    rec["grasp"] = g;
-  } else {
-    rec["grasp"] = nullptr;
-  }
+  rec["grasp"] = watch.grasp_json(t0);
+  if (watch.target)
+    rec["grasp"]["nearest_object"] =
+        object_name(world, nearest_object(world, watch.target->position_m));
   rec["lift"] = {{"object", lift.object_name},
                  {"reason", lift.reason},
                  {"touches_left", lift.touches_left},
@@ -463,23 +372,18 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
                  {"force_left_n", lift.force_left_n},
                  {"force_right_n", lift.force_right_n},
                  {"held_to_m", grip_watch.held_to_m()}};
-  rec["trace"] = {{"frames", frames},
-                  {"detections", detections},
-                  {"unusable_frames", unusable},
-                  {"cycles", static_cast<std::int64_t>(
+  rec["trace"] = {{"cycles", static_cast<std::int64_t>(
                                  std::llround((world.clock().now_s() - t0) * cfg.control_rate_hz))},
                   {"sim_time_s", world.clock().now_s() - t0},
                   {"phases", phases},
                   {"min_tool_z_m", min_tool_z},
                   {"final_tool_pose", pose_json(rig.arm().T_base_tool())},
                   {"final_gripper_width_m", rig.gripper().state().width_m}};
-  if (!out.success && decision_frame && !ctx.frames_dir.empty() && ctx.config.save_failure_frames) {
-    const std::string name =
-        "job" + std::to_string(job.index) + "_" + std::to_string(attempt_in_job) + ".npy";
-    const DepthImage& d = decision_frame->image;
-    write_npy(ctx.frames_dir / name, {d.height, d.width}, d.depth_m.data());
-    rec["frame_file"] = "frames/" + name;
-  }
+  watch.add_counts(rec["trace"]);
+  if (!out.success && ctx.config.save_failure_frames)
+    if (const std::string f = watch.save_decision_frame(ctx.frames_dir, job.index, attempt_in_job);
+        !f.empty())
+      rec["frame_file"] = f;
   if (what_if) rec["what_if"] = what_if_json(*ctx.what_if);
   const bool keep_evidence = ctx.evidence == EvidenceRecording::all ||
                              (ctx.evidence == EvidenceRecording::failed && !out.success);
@@ -489,9 +393,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     write_text_atomically(ctx.evidence_dir / name, evidence->to_json().dump() + "\n");
     rec["evidence_file"] = "evidence/" + name;
   }
-  rec["timing"] = {{"attempt_wall_s", seconds_since(wall0)},
-                   {"detect_ms_total", detect_ms},
-                   {"detect_ms_by_stage", detect_stage_ms}};
+  rec["timing"] = watch.timing_json(wall0);
   out.record = std::move(rec);
   return out;
 }
@@ -583,30 +485,8 @@ std::vector<Json> run_grasp_job(const JobContext& ctx, const GraspJob& job) {
     return_to_start(rig, *world, T_start, 1.0 / cfg.control_rate_hz);
   }
   const double total_s = seconds_since(wall0);
-  // The set of the job's objects ("a+b" where a clutter pile mixes sets).
-  std::vector<std::string> sets;
-  for (std::size_t o : job.objects)
-    if (std::find(sets.begin(), sets.end(), cfg.object_set_of[o]) == sets.end())
-      sets.push_back(cfg.object_set_of[o]);
-  std::string object_set;
-  for (const std::string& s : sets) object_set += (object_set.empty() ? "" : "+") + s;
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    Json& r = records[i];
-    Json head = {{"job", job.index},
-                 {"job_lines", records.size()},
-                 {"protocol", protocol_name(cfg.kind)},
-                 {"scenario", ctx.scenario.name},
-                 {"object", job.object_label},
-                 {"controller", cfg.controllers[job.controller].plugin},
-                 {"sigma", job.sigma},
-                 {"attempt", cfg.clutter() ? static_cast<std::int64_t>(i) : job.trial},
-                 {"seed", job.attempt_seed}};
-    head["object_set"] = object_set;
-    if (cfg.clutter()) {
-      head["run"] = job.trial;
-      if (i + 1 == records.size()) head["run_end"] = stop_reason;
-    }
-    r.merge_patch(head);
+  add_job_head(records, cfg, ctx.scenario.name, job, stop_reason);
+  for (Json& r : records) {
     r["timing"]["job_setup_wall_s"] = setup_s;
     r["timing"]["job_wall_s"] = total_s;
   }
