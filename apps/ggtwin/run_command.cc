@@ -1,7 +1,7 @@
 // `ggtwin run SCENARIO.yaml [--out DIR] [--seed S] [--trials N] [--threads T]
-// [--objects LIST] [--record failed|all|none] [--operator]`: validates and runs a scenario, or each
-// member of a suite file (a YAML map with `suite:`, e.g. apps/scenarios/paper.yaml) into
-// DIR/<member>/.
+// [--objects LIST] [--record failed|all|none] [--operator] [--baseline DIRS]`: validates and runs a
+// scenario, or each member of a suite file (a YAML map with `suite:`, e.g.
+// apps/scenarios/paper.yaml) into DIR/<member>/.
 #include <iostream>
 
 #include "commands.h"
@@ -23,16 +23,17 @@ struct RunArgs {
   std::string objects;
   std::string record = "failed";
   bool ask_operator = false;
+  std::string baseline;
 };
 
-std::vector<std::string> split_names(const std::string& list) {
+std::vector<std::string> split_names(const std::string& list, const std::string& option) {
   std::vector<std::string> out;
   std::size_t pos = 0;
   while (pos <= list.size() && !list.empty()) {
     const std::size_t comma = list.find(',', pos);
     std::string name =
         list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    if (name.empty()) throw InputError("--objects: empty name in '" + list + "'");
+    if (name.empty()) throw InputError(option + ": empty name in '" + list + "'");
     out.push_back(name);
     if (comma == std::string::npos) break;
     pos = comma + 1;
@@ -55,6 +56,9 @@ void add_run_command(CLI::App& app, Runner& run) {
   cmd->add_option("--record", args->record,
                   "Per-cycle evidence for `ggtwin analyze` (DIR/evidence/): failed, all or none")
       ->check(CLI::IsMember({"failed", "all", "none"}));
+  cmd->add_option("--baseline", args->baseline,
+                  "Comma-separated static run folders whose attempts stand for this run's "
+                  "identical ones (kinematic error's sigma = 0)");
   cmd->add_flag("--operator", args->ask_operator,
                 "Real rigs: ask the operator each attempt's outcome on the terminal "
                 "(held/dropped/missed/collision and a note)");
@@ -66,8 +70,11 @@ void add_run_command(CLI::App& app, Runner& run) {
       if (args->trials && *args->trials <= 0) throw InputError("--trials must be positive");
       options.trials = args->trials;
       options.threads = args->threads;
-      options.objects = split_names(args->objects);
+      options.objects = split_names(args->objects, "--objects");
       options.ask_operator = args->ask_operator;
+      if (!args->baseline.empty())
+        for (const std::string& d : split_names(args->baseline, "--baseline"))
+          options.baseline_runs.emplace_back(d);
       options.evidence = args->record == "all"    ? EvidenceRecording::all
                          : args->record == "none" ? EvidenceRecording::none
                                                   : EvidenceRecording::failed;

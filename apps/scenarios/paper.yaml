@@ -31,9 +31,11 @@ suite:
     paper: {closed_loop: "76/94"}
   # Fig. 8 is a plot: the paper states sigma = 0 as its static baseline and, at
   # sigma = 0.15, 73 % and 68 % for the closed loop (household, adversarial) and 38 %
-  # for the open loop's worst case (one figure, given here for both sets).
+  # for the open loop's worst case (one figure, given here for both sets). The sigma = 0
+  # attempts are the static members' (the same rig, seeds and attempts): taken, not rerun.
   - scenario: kinematic_error.yaml
-    expected_wall_min: 17.3
+    expected_wall_min: 13.0
+    baseline: [static_household, static_adversarial]
     paper:
       household/closed_loop/0: "109/120"
       household/open_loop/0: "110/120"

@@ -140,6 +140,17 @@ Suite load_suite(const std::filesystem::path& file) {
         m.paper[k] = v->scalar;
       }
     }
+    if (const ParamNodePtr b = item->find("baseline")) {
+      b->used = true;
+      if (b->kind != ParamNode::Kind::list)
+        b->fail("'baseline' must list members that run before this one");
+      for (const auto& v : b->items) {
+        v->used = true;
+        if (v->kind != ParamNode::Kind::scalar || !names.count(v->scalar) || v->scalar == m.name)
+          v->fail("'baseline' must name a member that runs before this one");
+        m.baseline.push_back(v->scalar);
+      }
+    }
     p.require_all_used();
     s.members.push_back(std::move(m));
   }
@@ -193,6 +204,8 @@ int run_suite(const Suite& suite, const PluginRegistry& registry, const RunOptio
     out << buf << std::flush;
     RunOptions member_options = options;
     member_options.out_dir = options.out_dir / m.name;
+    for (const std::string& b : m.baseline)
+      member_options.baseline_runs.push_back(options.out_dir / b);
     const auto t0 = std::chrono::steady_clock::now();
     const int rc = run_scenario(scenarios[i], registry, member_options, out);
     members[i]["exit_code"] = rc;

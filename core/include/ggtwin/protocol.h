@@ -53,6 +53,9 @@ struct RunOptions {
   // Real rigs (a scenario without a world): the operator confirms each placement on
   // `operator_in` (null: standard input), prompted on `operator_out` (null: standard
   // error), and with `ask_operator` (--operator) also says each attempt's outcome.
+  // Runs whose attempts this run would repeat exactly (the static runs, for kinematic
+  // error's sigma = 0): their records are taken where rig, settings and seeds match.
+  std::vector<std::filesystem::path> baseline_runs;
   std::istream* operator_in = nullptr;
   std::ostream* operator_out = nullptr;
   bool ask_operator = false;

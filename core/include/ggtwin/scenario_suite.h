@@ -24,6 +24,9 @@ struct SuiteMember {
   // The paper's figure per row of this member's results ("closed_loop",
   // "household/closed_loop/0.15"): as the paper gives it ("109/120" or "73 %").
   std::map<std::string, std::string> paper;
+  // Members run before this one whose attempts stand for its identical ones (the
+  // kinematic-error experiment's sigma = 0 is the paper's static experiment).
+  std::vector<std::string> baseline;
 };
 
 struct Suite {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "baseline_runs.h"
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/error.h"
 #include "ggtwin/operator_console.h"
@@ -181,10 +182,25 @@ class GraspProtocol final : public Protocol {
     const auto& resumed = res.resumed;
     TrialLog* log = res.log.get();
 
+    // Jobs a baseline run already made (kinematic error's sigma = 0: the static runs)
+    // take its records; the rest run.
+    std::vector<std::optional<std::vector<Json>>> results(todo.size());
+    std::size_t adopted = 0;
+    if (!ctx.options.baseline_runs.empty() && !only) {
+      const BaselineRuns baseline(ctx.options.baseline_runs, cfg, ctx.scenario, ctx.seed, ctx.out);
+      for (std::size_t i = 0; i < todo.size() && !baseline.empty(); ++i) {
+        Json r = baseline.adopt(*todo[i], ctx.scenario.name, dir,
+                                ctx.options.evidence != EvidenceRecording::none);
+        if (r.is_null()) continue;
+        results[i] = std::vector<Json>{std::move(r)};
+        ++adopted;
+      }
+      if (adopted > 0) ctx.out << adopted << " jobs taken from the baseline runs\n";
+    }
     int threads = ctx.options.threads > 0
                       ? ctx.options.threads
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads = std::max(1, std::min<int>(threads, static_cast<int>(todo.size())));
+    threads = std::max(1, std::min<int>(threads, static_cast<int>(todo.size() - adopted)));
     // One core per attempt: Mesa's software rasteriser would otherwise start a thread
     // per core in every attempt's camera. 0 rasterises in the attempt's own thread, which
     // also saves the hand-over to a rasteriser thread (measured: 4.4 -> 3.7 ms a frame).
@@ -210,7 +226,6 @@ class GraspProtocol final : public Protocol {
       jc.what_if_attempt = ctx.options.what_if_attempt;
       jc.stop_after_what_if = true;
     }
-    std::vector<std::optional<std::vector<Json>>> results(todo.size());
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stop{false};
     std::mutex mutex;  // results, commit position, tallies, first error
@@ -222,14 +237,33 @@ class GraspProtocol final : public Protocol {
         ++attempts_done;
         if (Json::parse(l).value("success", false)) ++successes_done;
       }
+    for (const auto& r : results)
+      if (r)
+        for (const Json& rec : *r) {
+          ++attempts_done;
+          if (rec.value("success", false)) ++successes_done;
+        }
     ProgressMeter progress(std::cerr, "attempts", only ? 1 : static_cast<std::int64_t>(jobs.size()),
-                           static_cast<std::int64_t>(resumed.size()));
-    std::int64_t jobs_done = static_cast<std::int64_t>(resumed.size());
+                           static_cast<std::int64_t>(resumed.size() + adopted));
+    std::int64_t jobs_done = static_cast<std::int64_t>(resumed.size() + adopted);
+    // Commits finished jobs in job order, so the file is the same whatever the thread
+    // count. Called with `mutex` held.
+    const auto commit_ready = [&] {
+      while (committed < results.size() && results[committed]) {
+        if (log) {
+          std::vector<std::string> lines;
+          for (const auto& r : *results[committed]) lines.push_back(r.dump());
+          log->append_job(lines);
+        }
+        ++committed;
+      }
+    };
 
     auto worker = [&] {
       while (!stop) {
         const std::size_t i = next++;
         if (i >= todo.size()) return;
+        if (results[i]) continue;  // taken from a baseline run before the workers started
         std::vector<Json> recs;
         try {
           recs = run_grasp_job(jc, *todo[i]);
@@ -245,15 +279,7 @@ class GraspProtocol final : public Protocol {
           if (r.value("success", false)) ++successes_done;
         }
         results[i] = std::move(recs);
-        // Commit in job order, so the file is the same whatever the thread count.
-        while (committed < results.size() && results[committed]) {
-          if (log) {
-            std::vector<std::string> lines;
-            for (const auto& r : *results[committed]) lines.push_back(r.dump());
-            log->append_job(lines);
-          }
-          ++committed;
-        }
+        commit_ready();
         ++jobs_done;
         progress.update(jobs_done, "success " + std::to_string(successes_done) + "/" +
                                        std::to_string(attempts_done));
@@ -264,6 +290,7 @@ class GraspProtocol final : public Protocol {
     worker();
     for (auto& t : pool) t.join();
     if (error) std::rethrow_exception(error);
+    commit_ready();  // baseline records after the last job run
     progress.finish("success " + std::to_string(successes_done) + "/" +
                     std::to_string(attempts_done));
 
