@@ -11,6 +11,7 @@ packages=(
   libopencv-dev libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   libdnnl-dev libhdf5-dev libtorch-dev libboost-dev
   libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev python3-rosmaster
+  slurmctld slurmd slurm-client munge
 )
 
 missing=()

@@ -29,5 +29,9 @@ void add_bench_train(CLI::App* bench, Runner& run);
 void add_analyze_command(CLI::App& app, Runner& run);
 // `ggtwin label`: the operator's outcomes of a real run's attempts, afterwards.
 void add_label_command(CLI::App& app, Runner& run);
+// `ggtwin merge`: a sharded run's folders joined.
+void add_merge_command(CLI::App& app, Runner& run);
+// `ggtwin campaign`: runs in shards on Slurm or locally.
+void add_campaign_command(CLI::App& app, Runner& run);
 
 }  // namespace ggtwin::cli

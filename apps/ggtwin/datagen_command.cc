@@ -17,6 +17,7 @@
 #include "ggtwin/sim/datagen/dataset_generator.h"
 #include "ggtwin/sim/datagen/jacquard_export.h"
 #include "sensor_stats.h"
+#include "shard_option.h"
 
 namespace ggtwin::cli {
 namespace {
@@ -34,6 +35,7 @@ struct DatagenArgs {
   std::string camera_classes = "sr300,d435,primesense,f200";
   std::string real;
   std::size_t stats_images = 40;
+  std::string shard;
 };
 
 std::string clock_text(double seconds) {
@@ -93,6 +95,11 @@ sim::datagen::DatagenOptions options_from(const DatagenArgs& a) {
   for (const std::string& c : o.image.sensor.classes) (void)sim::datagen::camera_class(c);
   if (o.image.sensor.classes.empty()) throw InputError("--camera-classes: no class given");
   o.image.scene.distractors.enabled = !a.no_distractors;
+  if (!a.shard.empty()) {
+    const RunShard s = parse_shard_option(a.shard);
+    o.shard_index = s.index;
+    o.shard_count = s.count;
+  }
   return o;
 }
 
@@ -137,6 +144,8 @@ void add_datagen_command(CLI::App& app, Runner& run) {
   c->add_option("--seed", args->seed, "Dataset seed (image i depends on seed and i only)")
       ->capture_default_str();
   c->add_option("--threads", args->threads, "Worker threads")->capture_default_str();
+  c->add_option("--shard", args->shard,
+                "Make only slice I of N of the images (ggtwin merge joins the slices)");
   c->add_option("--objects", args->objects,
                 "Comma-separated object sources: set names (objects/<set>.yaml), manifest "
                 "files (*.yaml), procedural (random shapes), none (bare table)")

@@ -1,6 +1,6 @@
 // `ggtwin run SCENARIO.yaml [--out DIR] [--seed S] [--trials N] [--threads T]
-// [--objects LIST] [--record failed|all|none] [--operator] [--baseline DIRS]`: validates and runs a
-// scenario, or each member of a suite file (a YAML map with `suite:`, e.g.
+// [--objects LIST] [--record failed|all|none] [--operator] [--baseline DIRS] [--shard I/N]`:
+// validates and runs a scenario, or each member of a suite file (a YAML map with `suite:`, e.g.
 // apps/scenarios/paper.yaml) into DIR/<member>/.
 #include <iostream>
 
@@ -10,6 +10,7 @@
 #include "ggtwin/protocol.h"
 #include "ggtwin/scenario.h"
 #include "ggtwin/scenario_suite.h"
+#include "shard_option.h"
 
 namespace ggtwin::cli {
 
@@ -24,6 +25,7 @@ struct RunArgs {
   std::string record = "failed";
   bool ask_operator = false;
   std::string baseline;
+  std::string shard;
 };
 
 std::vector<std::string> split_names(const std::string& list, const std::string& option) {
@@ -59,6 +61,9 @@ void add_run_command(CLI::App& app, Runner& run) {
   cmd->add_option("--baseline", args->baseline,
                   "Comma-separated static run folders whose attempts stand for this run's "
                   "identical ones (kinematic error's sigma = 0)");
+  cmd->add_option("--shard", args->shard,
+                  "Run only slice I of N of the jobs (job j in slice j mod N + 1); "
+                  "ggtwin merge joins the slices");
   cmd->add_flag("--operator", args->ask_operator,
                 "Real rigs: ask the operator each attempt's outcome on the terminal "
                 "(held/dropped/missed/collision and a note)");
@@ -72,6 +77,7 @@ void add_run_command(CLI::App& app, Runner& run) {
       options.threads = args->threads;
       options.objects = split_names(args->objects, "--objects");
       options.ask_operator = args->ask_operator;
+      if (!args->shard.empty()) options.shard = parse_shard_option(args->shard);
       if (!args->baseline.empty())
         for (const std::string& d : split_names(args->baseline, "--baseline"))
           options.baseline_runs.emplace_back(d);

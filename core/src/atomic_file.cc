@@ -35,4 +35,15 @@ void write_text_atomically(const std::filesystem::path& path, const std::string&
   write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
+void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::ifstream in(from, std::ios::binary);
+  if (!in) throw std::runtime_error(from.string() + ": cannot open for reading");
+  if (to.has_parent_path()) std::filesystem::create_directories(to.parent_path());
+  // An empty source would set the stream's failbit: nothing to copy then.
+  const bool empty = std::filesystem::file_size(from) == 0;
+  write_file_atomically(to, [&](std::ostream& out) {
+    if (!empty) out << in.rdbuf();
+  });
+}
+
 }  // namespace ggtwin

@@ -164,6 +164,31 @@ TEST_F(Datagen, ResumingAfterAStopGivesTheSameDataset) {
   expect_same_tree(box_dataset(), d);
 }
 
+TEST_F(Datagen, TwoShardsMergedAreTheUnshardedDatasetFileForFile) {
+  const fs::path d = test::scratch_dir("datagen_box_shards");
+  std::vector<fs::path> shards;
+  for (int i = 1; i <= 2; ++i) {
+    DatagenOptions o = box_options(d / ("shard" + std::to_string(i)), 5, 1);
+    o.shard_index = i;
+    o.shard_count = 2;
+    const DatagenSummary s = generate_dataset(o);
+    EXPECT_EQ(s.progress.total, i == 1 ? 2U : 3U);  // images [0, 2) and [2, 5)
+    shards.push_back(o.out_dir);
+  }
+  // A shard alone is not the dataset, nor is a shard given twice.
+  EXPECT_THROW(merge_dataset_shards(d / "half", {shards[0]}), InputError);
+  EXPECT_THROW(merge_dataset_shards(d / "twice", {shards[0], shards[0], shards[1]}), InputError);
+  EXPECT_EQ(merge_dataset_shards(d / "merged", {shards[1], shards[0]}), 5U);
+  expect_same_tree(box_dataset(), d / "merged");
+  // Another seed's shard belongs to another dataset.
+  DatagenOptions other = box_options(d / "other", 5, 1);
+  other.seed = 12;
+  other.shard_index = 2;
+  other.shard_count = 2;
+  generate_dataset(other);
+  EXPECT_THROW(merge_dataset_shards(d / "mixed", {shards[0], other.out_dir}), InputError);
+}
+
 TEST_F(Datagen, AnotherSeedInTheSameFolderIsRefused) {
   const fs::path d = test::scratch_dir("datagen_box_other_seed");
   generate_dataset(box_options(d, 1, 1));

@@ -38,11 +38,11 @@ TEST(BaselineRuns, SigmaZeroTakesTheStaticRecordsAndTheyAreWhatTheRunWouldHaveMa
   for (std::size_t i = 0; i < a.size(); ++i) {
     SCOPED_TRACE("line " + std::to_string(i));
     Json x = a[i], y = b[i];
-    const bool from_baseline = y.contains("baseline");
+    const bool from_baseline = y["timing"].contains("taken_from");
     EXPECT_EQ(from_baseline, x["sigma"].get<double>() == 0.0) << y.dump();
     taken += from_baseline;
     for (Json* r : {&x, &y})
-      for (const char* k : {"timing", "baseline", "evidence_file"}) r->erase(k);
+      for (const char* k : {"timing", "evidence_file"}) r->erase(k);
     EXPECT_EQ(x, y);
     if (a[i].contains("frame_file")) {
       const std::string f = a[i]["frame_file"].get<std::string>();
@@ -73,7 +73,8 @@ TEST(BaselineRuns, AStaticRunOfAnotherRigIsNotUsed) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("not used: its rig is configured otherwise"), std::string::npos)
       << r.output;
-  for (const Json& rec : read_trials(dir / "ke")) EXPECT_FALSE(rec.contains("baseline"));
+  for (const Json& rec : read_trials(dir / "ke"))
+    EXPECT_FALSE(rec["timing"].contains("taken_from"));
 }
 
 TEST(BaselineRuns, ASuiteBaselineMustNameAnEarlierMember) {

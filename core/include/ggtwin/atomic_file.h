@@ -13,5 +13,7 @@ namespace ggtwin {
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write);
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
+// Copies `from` to `to` the same way, creating `to`'s folder.
+void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to);
 
 }  // namespace ggtwin

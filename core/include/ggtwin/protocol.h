@@ -38,6 +38,14 @@ struct WhatIf {
   }
 };
 
+// One of `count` deterministic slices of a run's jobs (index 1 .. count): job j belongs
+// to slice j mod count + 1, so every slice mixes objects, controllers and sigmas.
+struct RunShard {
+  int index = 1;
+  int count = 1;
+  [[nodiscard]] bool has(std::int64_t job) const { return job % count == index - 1; }
+};
+
 struct RunOptions {
   std::filesystem::path out_dir;  // empty: results only printed
   std::optional<std::uint64_t> seed;
@@ -56,6 +64,8 @@ struct RunOptions {
   // Runs whose attempts this run would repeat exactly (the static runs, for kinematic
   // error's sigma = 0): their records are taken where rig, settings and seeds match.
   std::vector<std::filesystem::path> baseline_runs;
+  // Run only this slice of the jobs (`--shard I/N`); `ggtwin merge` joins the slices.
+  std::optional<RunShard> shard;
   std::istream* operator_in = nullptr;
   std::ostream* operator_out = nullptr;
   bool ask_operator = false;

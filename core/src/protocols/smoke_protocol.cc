@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "ggtwin/atomic_file.h"
-#include "ggtwin/error.h"
 #include "ggtwin/control_loop.h"
+#include "ggtwin/error.h"
 #include "ggtwin/npy.h"
 #include "ggtwin/plugin_registry.h"
 #include "ggtwin/protocol.h"
@@ -30,6 +30,8 @@ class SmokeProtocol final : public Protocol {
   int run(RunContext& ctx) override {
     if (ctx.options.trials || !ctx.options.objects.empty())
       throw InputError("the smoke protocol runs one attempt: --trials and --objects do not apply");
+    if (ctx.options.shard)
+      throw InputError("the smoke protocol runs one attempt: --shard does not apply");
     Rig rig(ctx.scenario, ctx.registry, ctx.seed);
     nlohmann::json summary;
     summary["scenario"] = ctx.scenario.name;
@@ -56,7 +58,8 @@ class SmokeProtocol final : public Protocol {
         if (frames == 1 && !ctx.options.out_dir.empty()) {
           // What the camera saw first, for looking at (numpy.load) or re-running detect.
           const DepthImage& d = r.frame->image;
-          write_npy(ctx.options.out_dir / "first_frame_depth_m.npy", {d.height, d.width}, d.depth_m.data());
+          write_npy(ctx.options.out_dir / "first_frame_depth_m.npy", {d.height, d.width},
+                    d.depth_m.data());
           summary["first_frame_T_base_camera"] = pose_json(r.frame->T_base_camera);
         }
         if (r.detection && !r.detection->world_grasps.empty()) {
@@ -78,7 +81,8 @@ class SmokeProtocol final : public Protocol {
         }
       }
       if (!r.detection_error.empty()) {
-        if (unusable_frames++ == 0) ctx.out << "t=" << r.time_s << " s frame unusable: " << r.detection_error << "\n";
+        if (unusable_frames++ == 0)
+          ctx.out << "t=" << r.time_s << " s frame unusable: " << r.detection_error << "\n";
       }
       if (r.command.phase != last_phase) {
         ctx.out << "t=" << r.time_s << " s controller phase: " << r.command.phase << "\n";

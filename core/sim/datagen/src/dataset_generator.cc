@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "ggtwin/atomic_file.h"
 #include "ggtwin/dataset/ggtwin_format.h"
 #include "ggtwin/error.h"
 #include "ggtwin/gripper_geometry.h"
@@ -89,24 +90,27 @@ struct Totals {
   std::size_t grasps = 0, positives = 0, collisions = 0;
 };
 
-std::string manifest_meta(std::uint64_t seed, const json& settings, const Totals& t) {
-  return json{
+// `shard`: null for a whole dataset, else {index, count, begin, end}.
+std::string manifest_meta(std::uint64_t seed, const json& settings, const Totals& t,
+                          const json& shard = nullptr) {
+  json meta{
       {"generator", "ggtwin datagen"},
       {"seed", seed},
       {"settings", settings},
       {"totals",
-       {{"grasps", t.grasps}, {"positives", t.positives}, {"collision_negatives", t.collisions}}}}
-      .dump();
+       {{"grasps", t.grasps}, {"positives", t.positives}, {"collision_negatives", t.collisions}}}};
+  if (!shard.is_null()) meta["shard"] = shard;
+  return meta.dump();
 }
 
 // Images already complete at `dir` (0 for none), refusing another dataset's folder.
 std::size_t existing_count(const std::filesystem::path& dir, std::uint64_t seed,
-                           const json& settings, Totals& totals) {
+                           const json& settings, const json& shard, Totals& totals) {
   if (!std::filesystem::exists(dir / "dataset.json")) return 0;
   const dataset::GgtwinManifest m = dataset::read_ggtwin_manifest(dir);
   const json meta = json::parse(m.meta_json);
   if (!meta.contains("seed") || meta["seed"] != seed || !meta.contains("settings") ||
-      meta["settings"] != settings) {
+      meta["settings"] != settings || meta.value("shard", json()) != shard) {
     throw InputError(dir.string() +
                      " holds a dataset made with another seed or other settings; use another --out "
                      "(or the same options to resume it)");
@@ -192,14 +196,33 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
   const ImageOptions io = fitted_to_hand(resolve_image_options(options), robot);
 
   const json settings = settings_json(options, io);
+  const bool sharded = options.shard_count > 0;
+  if (sharded && (options.shard_index < 1 || options.shard_index > options.shard_count))
+    throw InputError("--shard: must be I/N with 1 <= I <= N");
+  const auto n = static_cast<std::size_t>(std::max(1, options.shard_count));
+  const auto k = static_cast<std::size_t>(std::max(1, options.shard_index));
+  const std::size_t begin = sharded ? options.images * (k - 1) / n : 0;
+  const std::size_t end = sharded ? options.images * k / n : options.images;
+  const json shard =
+      sharded ? json{{"index", k}, {"count", n}, {"begin", begin}, {"end", end}} : json(nullptr);
   Totals totals;
-  const std::size_t start = existing_count(options.out_dir, options.seed, settings, totals);
+  const std::size_t start =
+      begin +
+      std::min(existing_count(options.out_dir, options.seed, settings, shard, totals), end - begin);
   DatagenSummary summary;
   summary.renderer = io.renderer;
   DatagenProgress& p = summary.progress;
-  p.total = options.images;
-  p.done = p.resumed_from = std::min(start, options.images);
-  if (start >= options.images) return summary;
+  p.total = end - begin;
+  p.done = p.resumed_from = start - begin;
+  if (start >= end) {
+    // A shard of no images (more shards than images) is still a complete shard.
+    if (sharded && !std::filesystem::exists(options.out_dir / "dataset.json")) {
+      std::filesystem::create_directories(options.out_dir);
+      dataset::write_ggtwin_manifest(options.out_dir, 0,
+                                     manifest_meta(options.seed, settings, totals, shard));
+    }
+    return summary;
+  }
   std::filesystem::create_directories(options.out_dir);
 
   std::mutex mutex;
@@ -212,7 +235,7 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
   const auto worker = [&] {
     try {
       ImageGenerator gen(io, robot);
-      for (std::size_t i = next++; i < options.images && !stop; i = next++) {
+      for (std::size_t i = next++; i < end && !stop; i = next++) {
         GeneratedImage img = gen.generate(options.seed, i);
         std::lock_guard lock(mutex);
         finished.emplace(i, std::move(img));
@@ -228,7 +251,7 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
     ready.notify_all();
   };
   const int thread_count = static_cast<int>(
-      std::min<std::size_t>(static_cast<std::size_t>(options.threads), options.images - start));
+      std::min<std::size_t>(static_cast<std::size_t>(options.threads), end - start));
   std::vector<std::thread> threads;
   running = thread_count;
   for (int t = 0; t < thread_count; ++t) threads.emplace_back(worker);
@@ -236,7 +259,7 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
   const auto t0 = std::chrono::steady_clock::now();
   std::exception_ptr write_failure;
   try {
-    for (std::size_t i = start; i < options.images; ++i) {
+    for (std::size_t i = start; i < end; ++i) {
       GeneratedImage img;
       {
         std::unique_lock lock(mutex);
@@ -249,9 +272,9 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
       totals.grasps += static_cast<std::size_t>(img.stats.grasps);
       totals.positives += static_cast<std::size_t>(img.stats.positives);
       totals.collisions += static_cast<std::size_t>(img.stats.collisions);
-      dataset::write_ggtwin_manifest(options.out_dir, i + 1,
-                                     manifest_meta(options.seed, settings, totals));
-      p.done = i + 1;
+      dataset::write_ggtwin_manifest(options.out_dir, i + 1 - begin,
+                                     manifest_meta(options.seed, settings, totals, shard));
+      p.done = i + 1 - begin;
       p.grasps += static_cast<std::size_t>(img.stats.grasps);
       p.positives += static_cast<std::size_t>(img.stats.positives);
       p.collisions += static_cast<std::size_t>(img.stats.collisions);
@@ -266,6 +289,69 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
   if (write_failure) std::rethrow_exception(write_failure);
   if (failure) std::rethrow_exception(failure);
   return summary;
+}
+
+std::size_t merge_dataset_shards(const std::filesystem::path& out,
+                                 const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) throw InputError("merge: no shard folders given");
+  if (std::filesystem::exists(out) && !std::filesystem::is_empty(out))
+    throw InputError(out.string() + " is not empty: merge writes a new dataset folder");
+  json first;
+  std::map<std::size_t, std::filesystem::path> by_index;
+  std::size_t count = 0, images = 0;
+  Totals totals;
+  struct Range {
+    std::filesystem::path dir;
+    std::size_t begin, end;
+  };
+  std::vector<Range> ranges;
+  for (const auto& dir : dirs) {
+    const dataset::GgtwinManifest m = dataset::read_ggtwin_manifest(dir);
+    const json meta = json::parse(m.meta_json);
+    if (!meta.contains("shard"))
+      throw InputError(dir.string() + " is not a dataset shard (made without --shard I/N)");
+    const json& sh = meta["shard"];
+    const std::string name =
+        std::to_string(sh.value("index", 0)) + "/" + std::to_string(sh.value("count", 0));
+    json common = meta;
+    common.erase("shard");
+    common.erase("totals");
+    if (first.is_null()) {
+      first = common;
+      count = sh.value("count", std::size_t{0});
+    } else if (common != first || sh.value("count", std::size_t{0}) != count) {
+      throw InputError(dir.string() + " (shard " + name + ") is a shard of another dataset than " +
+                       dirs.front().string());
+    }
+    const auto index = sh.value("index", std::size_t{0});
+    if (!by_index.emplace(index, dir).second)
+      throw InputError("shard " + name + " is given twice (" + by_index[index].string() + ", " +
+                       dir.string() + ")");
+    const auto b = sh.value("begin", std::size_t{0}), e = sh.value("end", std::size_t{0});
+    if (m.count != e - b)
+      throw InputError("shard " + name + " (" + dir.string() + ") is incomplete: " +
+                       std::to_string(m.count) + " of " + std::to_string(e - b) +
+                       " images; resume it with the same ggtwin datagen ... --shard " + name);
+    const json& t = meta.value("totals", json::object());
+    totals.grasps += t.value("grasps", std::size_t{0});
+    totals.positives += t.value("positives", std::size_t{0});
+    totals.collisions += t.value("collision_negatives", std::size_t{0});
+    images = std::max(images, e);
+    ranges.push_back({dir, b, e});
+  }
+  for (std::size_t i = 1; i <= count; ++i)
+    if (!by_index.count(i))
+      throw InputError("shard " + std::to_string(i) + "/" + std::to_string(count) + " is missing");
+  for (const Range& r : ranges)
+    for (std::size_t i = r.begin; i < r.end; ++i) {
+      copy_file_atomically(dataset::ggtwin_depth_path(r.dir, i),
+                           dataset::ggtwin_depth_path(out, i));
+      copy_file_atomically(dataset::ggtwin_grasps_path(r.dir, i),
+                           dataset::ggtwin_grasps_path(out, i));
+    }
+  dataset::write_ggtwin_manifest(
+      out, images, manifest_meta(first["seed"].get<std::uint64_t>(), first["settings"], totals));
+  return images;
 }
 
 }  // namespace ggtwin::sim::datagen

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "ggtwin/atomic_file.h"
 #include "ggtwin/error.h"
 
 namespace ggtwin::sim {
@@ -43,13 +44,6 @@ std::string difference(const GraspProtocolConfig& a, const Scenario& sa,
       a.pregrasp_check_height_m != b.pregrasp_check_height_m)
     return "its attempt settings differ (control rate, time limit, lift hold, robot)";
   return {};
-}
-
-void copy_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
-  std::filesystem::path tmp = to;
-  tmp += ".tmp";
-  std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing);
-  std::filesystem::rename(tmp, to);
 }
 
 }  // namespace
@@ -143,7 +137,9 @@ Json BaselineRuns::adopt(const GraspJob& job, const std::string& scenario_name,
     r["job_lines"] = 1;
     r["protocol"] = protocol_name(config_.kind);
     r["scenario"] = scenario_name;
-    r["baseline"] = {{"run", run.dir.string()}, {"job", from_job}};
+    // Where it came from goes with the timing: outside it the record is what running the
+    // job would give (a sharded run takes fewer jobs from its baseline, and must merge equal).
+    r["timing"]["taken_from"] = {{"run", run.dir.string()}, {"job", from_job}};
     const std::string stem = "job" + std::to_string(job.index) + "_0";
     for (const auto& [field, sub, ext] :
          {std::tuple{"frame_file", "frames", ".npy"}, {"evidence_file", "evidence", ".json"}}) {
@@ -152,9 +148,8 @@ Json BaselineRuns::adopt(const GraspJob& job, const std::string& scenario_name,
         r.erase(field);
         continue;
       }
-      std::filesystem::create_directories(out_dir / sub);
       const std::string name = std::string(sub) + "/" + stem + ext;
-      copy_atomically(run.dir / r[field].get<std::string>(), out_dir / name);
+      copy_file_atomically(run.dir / r[field].get<std::string>(), out_dir / name);
       r[field] = name;
     }
     return r;

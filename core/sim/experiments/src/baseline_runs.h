@@ -29,7 +29,7 @@ class BaselineRuns {
 
   // The matching baseline record of `job`, adapted to this run (job, protocol,
   // scenario; its decision frame and evidence copied under `out_dir`, where given),
-  // with "baseline": {"run", "job"} naming where it came from; null where none matches.
+  // with timing.taken_from {"run", "job"} naming where it came from; null where none matches.
   [[nodiscard]] nlohmann::json adopt(const GraspJob& job, const std::string& scenario_name,
                                      const std::filesystem::path& out_dir,
                                      bool keep_evidence) const;

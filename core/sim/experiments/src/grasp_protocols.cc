@@ -31,7 +31,7 @@ using Json = nlohmann::json;
 
 // What identifies a run in DIR/run.json: resuming with anything else would mix trials.
 Json run_identity(const GraspProtocolConfig& c, const Scenario& scenario, std::uint64_t seed,
-                  std::size_t jobs) {
+                  std::size_t jobs, const std::optional<RunShard>& shard) {
   Json objects = Json::array();
   for (const auto& o : c.objects) objects.push_back(o.set + "/" + o.name);
   Json controllers = Json::array();
@@ -47,6 +47,7 @@ Json run_identity(const GraspProtocolConfig& c, const Scenario& scenario, std::u
              {"jobs", jobs}};
   // Another kind of error is another run: resuming must not mix them.
   if (c.pose_feedback == PoseFeedback::commanded) id["pose_feedback"] = "commanded";
+  if (shard) id["shard"] = {{"index", shard->index}, {"count", shard->count}};
   return id;
 }
 
@@ -90,6 +91,7 @@ class GraspProtocol final : public Protocol {
     std::unique_ptr<TrialLog> log;
     std::map<std::int64_t, std::vector<std::string>> resumed;
     std::vector<const GraspJob*> todo;
+    std::size_t planned = 0;  // the jobs of this run (of its shard)
   };
   Results open_results(RunContext& ctx, const std::vector<GraspJob>& jobs, bool frames,
                        bool evidence) const {
@@ -97,7 +99,8 @@ class GraspProtocol final : public Protocol {
     Results r;
     if (!dir.empty()) {
       std::filesystem::create_directories(dir);
-      check_or_write_identity(dir, run_identity(cfg_, ctx.scenario, ctx.seed, jobs.size()));
+      check_or_write_identity(
+          dir, run_identity(cfg_, ctx.scenario, ctx.seed, jobs.size(), ctx.options.shard));
       if (frames) std::filesystem::create_directories(dir / "frames");
       if (evidence && ctx.options.evidence != EvidenceRecording::none)
         std::filesystem::create_directories(dir / "evidence");
@@ -108,8 +111,16 @@ class GraspProtocol final : public Protocol {
     if (only && (*only < 0 || *only >= static_cast<std::int64_t>(jobs.size())))
       throw InputError("job " + std::to_string(*only) + " is not in the run (it has " +
                        std::to_string(jobs.size()) + " jobs)");
+    const auto& shard = ctx.options.shard;
     for (const auto& j : jobs)
-      if (!r.resumed.count(j.index) && (!only || j.index == *only)) r.todo.push_back(&j);
+      if (!r.resumed.count(j.index) && (!only || j.index == *only) &&
+          (!shard || shard->has(j.index)))
+        r.todo.push_back(&j);
+    r.planned =
+        shard
+            ? static_cast<std::size_t>(std::count_if(
+                  jobs.begin(), jobs.end(), [&](const GraspJob& j) { return shard->has(j.index); }))
+            : jobs.size();
     return r;
   }
 
@@ -117,6 +128,8 @@ class GraspProtocol final : public Protocol {
     ctx.out << ctx.scenario.name << ": protocol " << protocol_name(kind_) << ", "
             << cfg_.objects.size() << " objects, " << cfg_.controllers.size() << " controller(s), "
             << cfg_.sigmas.size() << " sigma(s), " << jobs << " jobs";
+    if (const auto& shard = ctx.options.shard)
+      ctx.out << ", shard " << shard->index << "/" << shard->count;
     if (resumed > 0) ctx.out << " (" << resumed << " already done, resuming)";
     ctx.out << ", " << threads << " thread(s)\n";
   }
@@ -243,7 +256,7 @@ class GraspProtocol final : public Protocol {
           ++attempts_done;
           if (rec.value("success", false)) ++successes_done;
         }
-    ProgressMeter progress(std::cerr, "attempts", only ? 1 : static_cast<std::int64_t>(jobs.size()),
+    ProgressMeter progress(std::cerr, "attempts", only ? 1 : static_cast<std::int64_t>(res.planned),
                            static_cast<std::int64_t>(resumed.size() + adopted));
     std::int64_t jobs_done = static_cast<std::int64_t>(resumed.size() + adopted);
     // Commits finished jobs in job order, so the file is the same whatever the thread
@@ -318,6 +331,8 @@ int GraspProtocol::run_real(RunContext& ctx) {
   if (ctx.options.only_job)
     throw InputError("replays (ggtwin analyze --what-if) need a twin run; " + ctx.scenario.name +
                      " has no world");
+  if (ctx.options.shard)
+    throw InputError("--shard: " + ctx.scenario.name + " runs on one real rig, not in slices");
   const std::vector<GraspJob> jobs = plan_grasp_jobs(cfg, ctx.seed);
   if (jobs.empty()) throw ConfigError(ctx.scenario.file.string() + ": the run has no attempts");
   // The hardware opened before anything is written: a rig that cannot start leaves no

@@ -30,6 +30,10 @@ struct DatagenOptions {
   std::string renderer = "auto";     // auto (egl, else raycast) | egl | raycast
   std::filesystem::path robot_urdf;  // default: default_robot_urdf()
   ImageOptions image;                // its scene.kind / objects / renderer are set from above
+  // One of `shard_count` slices (0: the whole dataset): shard I (1-based) makes images
+  // [images (I-1) / N, images I / N) into a folder of its own; merge_dataset_shards
+  // joins the slices into the dataset one run makes, file for file.
+  int shard_index = 0, shard_count = 0;
 };
 
 // `io` planned for the hand of `robot`: the grasp candidates' pad width and tip reach
@@ -54,6 +58,13 @@ struct DatagenSummary {
 // up to `images`, calling `on_image` after each commit (on the calling thread).
 DatagenSummary generate_dataset(const DatagenOptions& options,
                                 const std::function<void(const DatagenProgress&)>& on_image = {});
+
+// Joins the folders of a sharded dataset into `out` (new or empty): images, and
+// dataset.json with the summed totals, as one unsharded run writes them. InputError
+// naming the shard for one missing, given twice, incomplete, or of another dataset.
+// Returns the images merged.
+std::size_t merge_dataset_shards(const std::filesystem::path& out,
+                                 const std::vector<std::filesystem::path>& shard_dirs);
 
 // The whole depth frames of images 0 .. count-1 of the dataset `options` describes, as the
 // generator renders them, without labelling any grasp (`ggtwin datagen --sensor-stats`);
