@@ -1,5 +1,6 @@
-// A campaign on a real Slurm (slurm_cluster.h): a 4-shard job array split under the
-// cluster's MaxArraySize (3), one task cancelled mid-run, `campaign status` naming it
+// A campaign on a real Slurm (slurm_cluster.h): static_household at one attempt per
+// object and controller as 4 shards, a job array split under the cluster's MaxArraySize
+// (3), one task cancelled mid-run, `campaign status` naming it
 // failed, `campaign resubmit` running it again (resuming its shard) and a new merge job;
 // the merged run equals the one-machine run outside timing.
 #include <gtest/gtest.h>
@@ -28,17 +29,19 @@ TEST(SlurmCampaign, AnArrayRunsACancelledShardIsResubmittedAndTheMergeEqualsOneM
       FAIL() << "Slurm is not installed (scripts/setup-debian.sh installs slurm-wlm and munge)";
     GTEST_SKIP() << "Slurm is not installed (scripts/setup-debian.sh installs slurm-wlm and munge)";
   }
-  const auto scenario =
-      write_scenario("slurm_campaign", blocks_scenario("static", "[open_loop, closed_loop]", 3));
-  const auto dir = scenario.parent_path();
+  const std::filesystem::path scenario =
+      std::filesystem::path(GGTWIN_SOURCE_DIR) / "apps" / "scenarios" / "static_household.yaml";
+  const auto dir = scratch_dir("slurm_campaign");
   SlurmCluster cluster(dir / "cluster", 3);
   ASSERT_TRUE(cluster.error().empty()) << cluster.error();
-  ASSERT_EQ(run_ggtwin("run " + scenario.string() + " --out " + (dir / "whole").string()).exit_code,
+  ASSERT_EQ(run_ggtwin("run " + scenario.string() + " --trials 1 --threads 2 --out " +
+                       (dir / "whole").string())
+                .exit_code,
             0);
 
   const auto c = dir / "campaign";
   auto r = run_ggtwin("campaign submit " + scenario.string() + " --out " + c.string() +
-                      " --slurm --tasks 4");
+                      " --slurm --tasks 4 --trials 1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream manifest_in(c / "campaign.json");
   const Json manifest = Json::parse(manifest_in);
@@ -46,7 +49,7 @@ TEST(SlurmCampaign, AnArrayRunsACancelledShardIsResubmittedAndTheMergeEqualsOneM
   EXPECT_EQ(manifest["arrays"][0]["shards"], Json::array({1, 2, 3}));
   EXPECT_EQ(manifest["arrays"][1]["shards"], Json::array({4}));
 
-  // Cancel the first task seen running once its shard has one job done (of three).
+  // Cancel the first task seen running once its shard has one job done (of six).
   std::string cancelled;
   int cancelled_shard = 0;
   const bool caught = SlurmCluster::wait_for(
@@ -61,7 +64,7 @@ TEST(SlurmCampaign, AnArrayRunsACancelledShardIsResubmittedAndTheMergeEqualsOneM
             if (a["job_id"].get<std::string>() == job) {
               const int shard = a["shards"][static_cast<std::size_t>(task)].get<int>();
               const auto n = complete_jobs_in(c / "shards" / std::to_string(shard));
-              if (n >= 1 && n < 3) {
+              if (n >= 1 && n < 6) {
                 shell_output("scancel " + id);
                 cancelled = id;
                 cancelled_shard = shard;
