@@ -68,6 +68,9 @@ void expect_same_tree(const fs::path& a, const fs::path& b) {
   std::size_t other = 0;
   for (const auto& e : fs::recursive_directory_iterator(b)) other += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, other);
+  // Two empty folders would compare equal: a dataset has its manifest and images.
+  EXPECT_TRUE(fs::exists(a / "dataset.json")) << a;
+  EXPECT_GE(files, 3u) << a;
 }
 
 class Datagen : public ::testing::Test {

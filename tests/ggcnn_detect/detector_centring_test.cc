@@ -118,6 +118,8 @@ TEST(DetectorCentring, PutsTheBestGraspOnABallWithinMillimetresOfItsCentre) {
 void expect_centring_leaves_alone(const DepthFrame& frame) {
   const Detection off = ggcnn("{centre_on_depth: false}")->detect(frame);
   const Detection on = ggcnn("{}")->detect(frame);
+  // Two empty detections would agree: the ball must give the network something.
+  ASSERT_FALSE(off.image_grasps.empty()) << "no grasp on the ball: nothing to compare";
   ASSERT_EQ(on.image_grasps.size(), off.image_grasps.size());
   for (std::size_t i = 0; i < on.image_grasps.size(); ++i) {
     EXPECT_EQ(on.image_grasps[i].u_px, off.image_grasps[i].u_px);

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <random>
 #include <thread>
 
 #include "protocol_test_support.h"
@@ -58,6 +60,14 @@ TEST(GraspRuns, TwoObjectsTwoAttemptsGiveTheSameTrialsTwiceAndOnOneOrTwoThreads)
   EXPECT_NE(a.output.find("95 %"), std::string::npos) << a.output;
 }
 
+// Complete lines of a run's trials.jsonl (a kill may leave a torn last one).
+std::size_t complete_lines(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "trials.jsonl");
+  std::size_t n = 0;
+  for (std::string l; std::getline(in, l);) n += Json::parse(l, nullptr, false).is_object();
+  return n;
+}
+
 TEST(GraspRuns, AKilledRunResumesWithNoAttemptLostOrRepeated) {
   const auto scenario = write_scenario("resume", blocks_scenario("static", "[open_loop]", 3));
   const auto base = scenario.parent_path();
@@ -65,27 +75,45 @@ TEST(GraspRuns, AKilledRunResumesWithNoAttemptLostOrRepeated) {
   const auto clean = trials_without_timing(base / "clean");
   ASSERT_EQ(clean.size(), 6u);
 
+  // Killed (SIGKILL) at seeded random moments, each time resumed, until it finishes: once
+  // a round has committed a job, 0 to 600 ms later, so a kill lands anywhere in the next
+  // job, its commit included.
   const auto out = base / "killed";
-  const pid_t pid = spawn_ggtwin(
-      {"run", scenario.string(), "--out", out.string(), "--threads", "1"}, base / "killed.log");
-  // Kill it once some but not all attempts are on disk.
-  std::size_t seen = 0;
-  for (int i = 0; i < 600 && seen == 0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    seen = read_trials(out).size();
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> delay_ms(0, 600);
+  int kills = 0, partial = 0;
+  bool finished = false;
+  for (int round = 0; round < 20 && !finished; ++round) {
+    const std::size_t at_start = complete_lines(out);
+    const pid_t pid = spawn_ggtwin(
+        {"run", scenario.string(), "--out", out.string(), "--threads", "1"}, base / "killed.log");
+    int status = 0;
+    bool exited = false;
+    for (int i = 0; i < 1200 && !exited && complete_lines(out) == at_start; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+      exited = waitpid(pid, &status, WNOHANG) == pid;
+    }
+    if (!exited) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+      exited = waitpid(pid, &status, WNOHANG) == pid;
+    }
+    if (exited) {
+      finished = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      ASSERT_TRUE(finished) << "the run failed";
+      break;
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    ++kills;
+    const std::size_t n = complete_lines(out);
+    partial += n > 0 && n < clean.size();
   }
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const std::size_t before = read_trials(out).size();
-  ASSERT_GE(before, 1u);
-  // A torn tail, as a kill in the middle of a write would leave.
+  EXPECT_GE(kills, 2);
+  EXPECT_GE(partial, 1) << "no kill left some but not all attempts on disk";
+  // A torn tail, as a kill in the middle of a write leaves one.
   std::ofstream(out / "trials.jsonl", std::ios::app) << R"({"job": 99, "job_li)";
   const auto again = run_ggtwin(run_args(scenario, out, 2));
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  if (before < clean.size()) {
-    EXPECT_NE(again.output.find("resuming"), std::string::npos) << again.output;
-  }
   EXPECT_EQ(trials_without_timing(out), clean);
 }
 
@@ -235,7 +263,28 @@ TEST(GraspRuns, ReportWritesAPageWithTableAndPlot) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string html = ss.str();
-  EXPECT_NE(html.find("<table"), std::string::npos);
+  // The table's row per sigma holds that sigma's count of the trials, and the last row
+  // all of them.
+  std::map<std::string, std::pair<int, int>> by_sigma;  // held, attempts
+  int held = 0, attempts = 0;
+  for (const auto& t : read_trials(out)) {
+    char sigma[32];
+    std::snprintf(sigma, sizeof sigma, "%g", t["sigma"].get<double>());
+    auto& [k, n] = by_sigma[sigma];
+    k += t["success"].get<bool>() ? 1 : 0;
+    held += t["success"].get<bool>() ? 1 : 0;
+    ++n;
+    ++attempts;
+  }
+  ASSERT_EQ(by_sigma.size(), 2u);
+  for (const auto& [sigma, kn] : by_sigma) {
+    const std::string row = "<tr><td>" + sigma + "</td><td>" + std::to_string(kn.first) + "/" +
+                            std::to_string(kn.second) + " &nbsp;";
+    EXPECT_NE(html.find(row), std::string::npos) << row << "\n" << html.substr(0, 2000);
+  }
+  EXPECT_NE(html.find("<td>all</td><td>" + std::to_string(held) + "/" + std::to_string(attempts) +
+                      " &nbsp;"),
+            std::string::npos);
   EXPECT_NE(html.find("success_vs_sigma.svg"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(out / "report" / "success_vs_sigma.svg"));
   // Each attempt names its object set; the plot marks the paper's figures at 0.15.

@@ -195,11 +195,21 @@ TEST(RosArm, ReadsTheToolWrenchAsTheForceOnTheTool) {
   std::optional<Eigen::Vector3d> f;
   ASSERT_TRUE(eventually([&] { return (f = a.tool_force_n()).has_value(); }, 30.0));
   EXPECT_LT(f->norm(), 1e-9);
-  // A driver that does not publish the wrench: no force, not zero force.
-  PluginUnderTest silent("ros_arm", PluginKind::arm);
-  silent.configure("startup_timeout_s: 60\nwrench_topic: /no_such_driver/out/tool_wrench\n");
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  EXPECT_FALSE(silent.as<Arm>().tool_force_n().has_value());
+  // A driver that does not publish the wrench: no force, not zero force. The second arm
+  // is active, so connected to the driver (activation waits for its first pose), and
+  // still has none after 30 of the driver's pose and wrench periods.
+  {
+    PluginUnderTest silent("ros_arm", PluginKind::arm);
+    silent.configure("startup_timeout_s: 60\nwrench_topic: /no_such_driver/out/tool_wrench\n");
+    silent.managed->activate();
+    const Eigen::Vector3d p_silent = silent.as<Arm>().T_base_tool().translation();
+    EXPECT_TRUE(p_silent.isApprox(a.T_base_tool().translation(), 1e-3)) << p_silent.transpose();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_TRUE(a.tool_force_n().has_value()) << "the driver's own wrench stopped";
+    EXPECT_FALSE(silent.as<Arm>().tool_force_n().has_value());
+    silent.managed->deactivate();
+    silent.managed->cleanup();
+  }
   // Down into the table: the table pushes the tool up (the driver's force.z < 0).
   Twist down;
   down.linear_mps = Eigen::Vector3d(0.0, 0.0, -0.1);

@@ -6,10 +6,13 @@
 // accepted before SendBasicTrajectory returns an error code). An object between the
 // fingers: FAKE_KINOVA_HOLD_UNITS (where it stops them) and FAKE_KINOVA_HOLD_PATTERN
 // ("10": the first close below 0.2 m holds, the second closes on nothing, repeating).
+// FAKE_KINOVA_START_POSE: "X Y Z ThetaX ThetaY ThetaZ" (m, rad) instead of 0.4 m up,
+// pointing down.
 // Test introspection: fake_kinova_stats().
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>
+#include <sstream>
 #include <string>
 
 #include "kinova_api.h"
@@ -71,6 +74,10 @@ FAKE_API int InitAPI() {
   g_stats = FakeKinovaStats{};
   g_stats.pose[2] = 0.4f;         // the tool starts 40 cm above the base
   g_stats.pose[3] = 3.14159265f;  // pointing down
+  if (const char* start = std::getenv("FAKE_KINOVA_START_POSE")) {
+    std::istringstream in(start);
+    for (float& v : g_stats.pose) in >> v;
+  }
   if (rc == ggtwin::kinova::kNoErrorKinova) g_stats.initialized = 1;
   return rc;
 }

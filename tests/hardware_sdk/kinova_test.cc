@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "ggtwin/arm.h"
@@ -93,11 +94,13 @@ TEST(KinovaArm, MovesUnderVelocityCommandsAndTheWatchdogZeroesAStoppedStream) {
   EXPECT_EQ(s.last_velocity[0], 0.0f);
   EXPECT_GT(s.pose[0], x0);
   EXPECT_TRUE(eventually([&] { return a.T_base_tool().translation().x() > x0; }));
-  // One command, then silence: it is sent only while fresh (50 ms at 100 Hz is ~5 points).
+  // One command, then silence: it is sent while fresh (50 ms at 100 Hz is ~5 points),
+  // at least once, and then only zeros.
   const long before = fake.stats().nonzero_points;
   a.command_twist(forward(0.1));
+  ASSERT_TRUE(eventually([&] { return fake.stats().nonzero_points > before; }));
   ASSERT_TRUE(eventually([&] { return fake.stats().points_since_last_nonzero >= 10; }));
-  EXPECT_GE(fake.stats().nonzero_points - before, 0);
+  EXPECT_GE(fake.stats().nonzero_points - before, 1);
   EXPECT_LE(fake.stats().nonzero_points - before, 10);
   // stop() is immediate.
   a.command_twist(forward(0.1));
@@ -110,6 +113,35 @@ TEST(KinovaArm, MovesUnderVelocityCommandsAndTheWatchdogZeroesAStoppedStream) {
   EXPECT_EQ(fake.stats().initialized, 0);
   EXPECT_EQ(fake.stats().control_started, 0);
   EXPECT_EQ(fake.stats().last_velocity[0], 0.0f);
+}
+
+// The pose the API reports (X, Y, Z, ThetaX, ThetaY, ThetaZ) with all three angles set:
+// Kinova's Euler-XYZ convention, R = Rx(ThetaX) Ry(ThetaY) Rz(ThetaZ), as the vendor's
+// ROS driver (kinova-ros, EulerXYZ2Quaternion) converts it, written out as its quaternion.
+TEST(KinovaArm, ReadsThePoseAsKinovasEulerXyzWithEveryAngleSet) {
+  const double tx = 0.4, ty = -0.5, tz = 0.6;
+  ScopedEnv start("FAKE_KINOVA_START_POSE", "0.1 -0.2 0.3 0.4 -0.5 0.6");
+  FakeKinova fake;
+  PluginUnderTest arm("kinova_arm", PluginKind::arm);
+  arm.configure(arm_config(false));
+  arm.managed->activate();
+  const Eigen::Isometry3d T = arm.as<Arm>().T_base_tool();
+  EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(0.1, -0.2, 0.3), 1e-6))
+      << T.translation().transpose();
+  const double sx = std::sin(tx / 2), cx = std::cos(tx / 2), sy = std::sin(ty / 2),
+               cy = std::cos(ty / 2), sz = std::sin(tz / 2), cz = std::cos(tz / 2);
+  const Eigen::Quaterniond expected(cx * cy * cz - sx * sy * sz, sx * cy * cz + cx * sy * sz,
+                                    cx * sy * cz - sx * cy * sz, sx * sy * cz + cx * cy * sz);
+  const Eigen::Quaterniond got(T.linear());
+  EXPECT_NEAR(std::abs(got.dot(expected)), 1.0, 1e-6)
+      << "got " << got.coeffs().transpose() << ", expected " << expected.coeffs().transpose();
+  // Another order (Z-Y-X) would be a different rotation for these angles.
+  const Eigen::Quaterniond zyx(Eigen::AngleAxisd(tz, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(ty, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(tx, Eigen::Vector3d::UnitX()));
+  EXPECT_LT(std::abs(zyx.dot(expected)), 0.99);
+  arm.managed->deactivate();
+  arm.managed->cleanup();
 }
 
 TEST(KinovaArm, RefusesMotionUntilArmed) {

@@ -169,10 +169,17 @@ TEST(SharedMeshes, LoadAndSettleWhereTheSharedDataIsPresent) {
   BulletWorld world;
   const auto ids = drop_objects(world, m.objects, 11);
   ASSERT_EQ(ids.size(), m.objects.size());
+  // They came to rest (settle returns at once when nothing moves), none sunk into the
+  // table, most of them on it rather than on each other.
+  EXPECT_TRUE(world.settle(0.5));
+  int on_table = 0;
   for (const SimObject& o : world.objects()) {
-    const Eigen::Vector3d p = o.T_base_object.translation();
-    EXPECT_LT(std::abs(p.z() - world.table_top_z_m()), 0.3) << o.name;
+    const Eigen::Vector2d z = world.object_z_range_m(o.id);
+    EXPECT_GT(z.x(), world.table_top_z_m() - 0.003) << o.name << " sank into the table";
+    EXPECT_LT(z.x(), world.table_top_z_m() + 0.15) << o.name << " floats";
+    on_table += z.x() < world.table_top_z_m() + 0.005 ? 1 : 0;
   }
+  EXPECT_GE(on_table, static_cast<int>(m.objects.size()) / 2);
   // The VHACD mug keeps its convex parts.
   EXPECT_GT(build_object_shape(m.get("ycb_mug"))->compound->getNumChildShapes(), 10);
 }

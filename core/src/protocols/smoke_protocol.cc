@@ -77,7 +77,8 @@ class SmokeProtocol final : public Protocol {
                {"quality", g.quality},
                {"position_m", {g.position_m.x(), g.position_m.y(), g.position_m.z()}},
                {"angle_rad", g.angle_rad},
-               {"width_m", g.width_m}});
+               {"width_m", g.width_m},
+               {"pixel", {{"u_px", gi.u_px}, {"v_px", gi.v_px}}}});
         }
       }
       if (!r.detection_error.empty()) {
