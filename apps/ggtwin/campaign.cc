@@ -298,6 +298,13 @@ std::map<int, ShardState> shard_states(const Json& m, std::map<std::string, std:
   return out;
 }
 
+// Whether DIR/merged holds the merged run (run.json) or suite (suite.json): both are
+// written last.
+bool merged(const Json& m) {
+  const fs::path dir = fs::path(m["dir"].get<std::string>()) / "merged";
+  return fs::exists(dir / "run.json") || fs::exists(dir / "suite.json");
+}
+
 }  // namespace
 
 int campaign_submit(const CampaignSpec& spec, std::ostream& out) {
@@ -356,14 +363,15 @@ int campaign_status(const fs::path& dir_in, std::ostream& out) {
     out << line;
     ++counts[st.state];
   }
-  const fs::path merged = fs::path(m["dir"].get<std::string>()) / "merged";
-  std::string merge_state = fs::exists(merged / "run.json") ? "merged" : "not merged";
+  const fs::path merged_dir = fs::path(m["dir"].get<std::string>()) / "merged";
+  std::string merge_state = merged(m) ? "merged" : "not merged";
   if (merge_state != "merged" && m.contains("merge_job") &&
       queued.count(m["merge_job"].get<std::string>()))
     merge_state = "merge job " + queued[m["merge_job"].get<std::string>()];
   out << m["tasks"].get<int>() << " shards:";
   for (const auto& [state, n] : counts) out << " " << n << " " << state;
-  out << "; " << merge_state << (merge_state == "merged" ? " into " + merged.string() : "") << "\n";
+  out << "; " << merge_state << (merge_state == "merged" ? " into " + merged_dir.string() : "")
+      << "\n";
   if (!squeue_ok) out << "(squeue failed: queued shards show as failed)\n";
   return 0;
 }
@@ -378,10 +386,9 @@ int campaign_resubmit(const fs::path& dir_in, std::ostream& out) {
   std::vector<int> again;
   for (const auto& [i, st] : states)
     if (st.state == "failed" || st.state == "not started") again.push_back(i);
-  const fs::path merged = fs::path(m["dir"].get<std::string>()) / "merged";
   if (again.empty()) {
     out << "no shard to resubmit";
-    if (!fs::exists(merged / "run.json") && m["backend"] == "local") {
+    if (!merged(m) && m["backend"] == "local") {
       out << "; merging\n";
       return merge_local(m, out);
     }

@@ -56,6 +56,18 @@ void refuse_existing(const std::filesystem::path& out) {
 
 ShardProgress shard_progress(const std::filesystem::path& dir) {
   ShardProgress p;
+  if (std::ifstream suite_in(dir / "suite.json"); suite_in) {
+    const Json suite = Json::parse(suite_in, nullptr, false);
+    if (!suite.is_object() || !suite.contains("members")) return p;
+    for (const Json& m : suite["members"]) {
+      const ShardProgress member = shard_progress(dir / m.value("folder", m.value("name", "")));
+      p.done += member.done;
+      p.expected += member.expected;
+      p.started = p.started || member.started;
+      p.all_started = p.all_started && member.started;
+    }
+    return p;
+  }
   std::ifstream in(dir / "run.json");
   if (!in) return p;
   const Json id = Json::parse(in, nullptr, false);

@@ -20,9 +20,11 @@ struct MergeResult {
 // (0 of 0 where the folder has no run.json yet).
 struct ShardProgress {
   std::int64_t done = 0, expected = 0;
-  bool started = false;  // run.json is there
-  [[nodiscard]] bool complete() const { return started && done == expected; }
+  bool started = false;     // run.json is there (of a suite: of some member)
+  bool all_started = true;  // of a suite: every member's
+  [[nodiscard]] bool complete() const { return started && all_started && done == expected; }
 };
+// Of a run's shard folder, or of a suite's (its members summed).
 ShardProgress shard_progress(const std::filesystem::path& shard_dir);
 
 // Refuses (InputError, naming the shard) shards of different runs, a shard missing or

@@ -1,7 +1,8 @@
 // A run split into shards (`ggtwin run --shard I/N`) and joined (`ggtwin merge`) is the
 // run one machine makes, outside timing; merge refuses a missing, doubled or
 // incomplete shard by name. A local campaign (`ggtwin campaign submit --local J`) runs
-// the shards and merges them, and `resubmit` reruns a lost shard.
+// the shards and merges them, and `resubmit` reruns a lost shard; a suite's campaign
+// (with a member taking its baseline from another) merges member by member.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -120,6 +121,33 @@ TEST(ShardedRuns, ALocalCampaignRunsMergesAndResubmitsALostShard) {
           .exit_code,
       2)
       << "a folder holding a campaign is not reused";
+}
+
+TEST(ShardedRuns, ASuiteCampaignWithABaselineMemberMergesToTheOneMachineSuite) {
+  const auto st = write_scenario("campaign_suite", blocks_scenario("static", "[open_loop]", 2));
+  const auto dir = st.parent_path();
+  std::ofstream(dir / "ke.yaml") << blocks_scenario("kinematic_error", "[open_loop]", 2,
+                                                    "  sigmas: [0, 0.1]\n");
+  std::ofstream(dir / "suite.yaml")
+      << "name: two\nsuite:\n  - {scenario: scenario.yaml, name: st}\n"
+         "  - {scenario: ke.yaml, name: ke, baseline: [st]}\n";
+  const auto suite = (dir / "suite.yaml").string();
+  auto r = run_ggtwin("run " + suite + " --out " + (dir / "whole").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto c = dir / "campaign";
+  r = run_ggtwin("campaign submit " + suite + " --out " + c.string() + " --local 2 --tasks 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* member : {"st", "ke"}) {
+    SCOPED_TRACE(member);
+    EXPECT_EQ(trials_without_timing(c / "merged" / member),
+              trials_without_timing(dir / "whole" / member));
+    EXPECT_EQ(summary_without_timing(c / "merged" / member),
+              summary_without_timing(dir / "whole" / member));
+  }
+  EXPECT_TRUE(std::filesystem::exists(c / "merged" / "suite.json"));
+  r = run_ggtwin("campaign status " + c.string());
+  EXPECT_NE(r.output.find("3 shards: 3 done; merged"), std::string::npos) << r.output;
+  EXPECT_EQ(run_ggtwin("report " + (c / "merged").string()).exit_code, 0);
 }
 
 }  // namespace
