@@ -13,6 +13,7 @@ endif()
 
 option(GGTWIN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GGTWIN_WERROR "Treat warnings as errors in project code" ON)
+option(GGTWIN_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang)" OFF)
 
 # ccache, where installed, makes the many build trees of a 2-core machine cheap.
 find_program(GGTWIN_CCACHE ccache)

@@ -107,3 +107,6 @@ add_test(NAME PluginParamsDocsMatchCode
                  "$<TARGET_FILE:ggtwin>")
 set_tests_properties(PluginParamsDocsMatchCode PROPERTIES SKIP_RETURN_CODE 77
                      ENVIRONMENT "GGTWIN_PLUGIN_PATH=")
+
+# Every parser's fuzz corpus replayed through its harness (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

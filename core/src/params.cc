@@ -121,10 +121,25 @@ std::string format_vector(const Eigen::VectorXd& v) {
 
 std::string vector_type(int size) { return "number[" + std::to_string(size) + "]"; }
 
-ParamNodePtr convert(const YAML::Node& y, const std::string& file, const std::string& path) {
+// Bounds on what a file may expand to: an alias to the node it is part of would
+// recurse for ever, and nested aliases multiply (a "billion laughs" file).
+constexpr int kMaxYamlDepth = 64;
+constexpr std::size_t kMaxYamlNodes = 100000;
+
+struct ConvertBudget {
+  std::size_t nodes = 0;
+};
+
+ParamNodePtr convert(const YAML::Node& y, const std::string& file, const std::string& path,
+                     int depth, ConvertBudget& budget) {
   auto n = std::make_shared<ParamNode>();
   n->mark = SourceMark{file, y.Mark().line + 1, y.Mark().column + 1};
   n->path = path;
+  if (depth > kMaxYamlDepth)
+    n->fail("nested deeper than " + std::to_string(kMaxYamlDepth) +
+            " levels (an alias to a node that contains it?)");
+  if (++budget.nodes > kMaxYamlNodes)
+    n->fail("more than " + std::to_string(kMaxYamlNodes) + " values (aliases expanding?)");
   switch (y.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
@@ -138,7 +153,8 @@ ParamNodePtr convert(const YAML::Node& y, const std::string& file, const std::st
       n->kind = ParamNode::Kind::list;
       int i = 0;
       for (const auto& item : y) {
-        n->items.push_back(convert(item, file, path + "[" + std::to_string(i++) + "]"));
+        n->items.push_back(
+            convert(item, file, path + "[" + std::to_string(i++) + "]", depth + 1, budget));
       }
       break;
     }
@@ -158,7 +174,8 @@ ParamNodePtr convert(const YAML::Node& y, const std::string& file, const std::st
           key_node.path = path.empty() ? key : path + "." + key;
           key_node.fail("duplicate key '" + key + "'");
         }
-        auto child = convert(kv.second, file, path.empty() ? key : path + "." + key);
+        auto child =
+            convert(kv.second, file, path.empty() ? key : path + "." + key, depth + 1, budget);
         // A null value's mark points past the key; report at the key instead.
         if (child->kind == ParamNode::Kind::null) {
           child->mark = SourceMark{file, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
@@ -180,7 +197,8 @@ ParamNodePtr parse_yaml_tree(const std::string& text, const std::string& file_la
     SourceMark m{file_label, e.mark.line + 1, e.mark.column + 1};
     throw ConfigError(m.str() + ": YAML syntax error: " + e.msg);
   }
-  return convert(root, file_label, "");
+  ConvertBudget budget;
+  return convert(root, file_label, "", 0, budget);
 }
 
 std::string expand_env(const std::string& text) {

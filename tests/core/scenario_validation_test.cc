@@ -46,6 +46,22 @@ TEST(ScenarioFile, YamlSyntaxErrorNamesFileLineAndColumn) {
   EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
 }
 
+// Found by fuzzing: an alias inside the node it names recursed until the stack ran
+// out; nested aliases expand exponentially. Both are refused at a bound, by position.
+TEST(ScenarioFile, ARecursiveOrExplodingAliasIsRefused) {
+  std::string e = config_error("&a [*a]\n");
+  EXPECT_EQ(e.rfind("scn.yaml:", 0), 0u) << e;
+  EXPECT_NE(e.find("nested deeper than 64 levels"), std::string::npos) << e;
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b', prev = 'a'; c <= 'i'; prev = c++) {
+    bomb += std::string(1, c) + ": &" + c + " [";
+    for (int i = 0; i < 10; ++i) bomb += std::string(i ? ", " : "") + "*" + prev;
+    bomb += "]\n";
+  }
+  e = config_error(bomb);
+  EXPECT_NE(e.find("more than 100000 values"), std::string::npos) << e;
+}
+
 TEST(ScenarioFile, UnknownTopLevelKeyIsRefusedWithItsPosition) {
   const std::string e = config_error("protocol: {kind: smoke}\ncamrea:\n  plugin: x\n");
   EXPECT_EQ(e.rfind("scn.yaml:3:3: unknown key 'camrea'", 0), 0u) << e;

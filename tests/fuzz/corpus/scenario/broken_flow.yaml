@@ -1,0 +1,3 @@
+name: x
+protocol: {kind: smoke
+camera: [
