@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 
 // A set with one 40 mm, 100 g box: graspable from the top at any angle.
 fs::path box_manifest() {
-  const fs::path dir = test::scratch_dir("datagen_manifest");
+  const fs::path dir = test::scratch_dir("datagen_manifest_" + std::to_string(getpid()));
   const fs::path file = dir / "test_box.yaml";
   std::ofstream(file)
       << "set: test_box\nobjects:\n  - name: box40\n    mass_kg: 0.1\n"

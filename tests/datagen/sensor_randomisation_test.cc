@@ -4,6 +4,7 @@
 
 #include <btBulletCollisionCommon.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -207,7 +208,8 @@ TEST(SensorRandomisation, RangeCutOffInvalidatesFarDepth) {
 // Scenes: the 40 mm test box singulated, distractors forced on or off.
 SceneOptions box_scene() {
   static const std::filesystem::path file = [] {
-    const auto dir = test::scratch_dir("distractor_manifest");
+    // A folder per process: ctest runs this file's tests side by side.
+    const auto dir = test::scratch_dir("distractor_manifest_" + std::to_string(getpid()));
     std::ofstream(dir / "box.yaml")
         << "set: test_box\nobjects:\n  - name: box40\n    mass_kg: 0.1\n"
            "    parts:\n      - box: {size_m: [0.04, 0.04, 0.04]}\n";

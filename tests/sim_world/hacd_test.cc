@@ -1,6 +1,7 @@
 // `decomposition: hacd`: HACD splits a non-convex mesh into convex hulls that fit it
 // much better than one hull, deterministically, and fast enough for Dex-Net meshes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <chrono>
@@ -33,7 +34,8 @@ constexpr double kLVolume_m3 = (2 * 10 + 2 * 8) * 4 * kVoxel_m * kVoxel_m * kVox
 constexpr double kLHullVolume_m3 = (100.0 - 0.5 * 8 * 8) * 4 * kVoxel_m * kVoxel_m * kVoxel_m;
 
 std::filesystem::path write_l_obj() {
-  const auto file = test::scratch_dir("sim_world_hacd") / "l_shape.obj";
+  // A folder per process: the tests using it run side by side.
+  const auto file = test::scratch_dir("sim_world_hacd_" + std::to_string(getpid())) / "l_shape.obj";
   std::map<std::array<int, 3>, int> index;
   std::vector<std::array<int, 3>> verts;
   std::vector<std::array<int, 3>> tris;
