@@ -22,6 +22,7 @@
 #include "ggtwin/sim/kinematic_error.h"
 #include "ggtwin/sim/lift_grip_watch.h"
 #include "ggtwin/sim/lift_test.h"
+#include "start_return.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -78,18 +79,11 @@ void return_to_start(Rig& rig, PhysicsWorld& world, const Eigen::Isometry3d& T_s
                      double period_s) {
   Arm& arm = rig.arm();
   Gripper& gripper = rig.gripper();
-  const double start_yaw = std::atan2(T_start.linear()(1, 0), T_start.linear()(0, 0));
   const double t_end = world.clock().now_s() + 8.0;
   while (world.clock().now_s() < t_end) {
-    const Eigen::Isometry3d T = arm.T_base_tool();
-    const Eigen::Vector3d e = T_start.translation() - T.translation();
-    const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
-    double e_yaw = std::remainder(start_yaw - yaw, 2.0 * std::numbers::pi);
-    if (e.norm() < 0.003 && std::abs(e_yaw) < 0.02) break;
-    Twist v;
-    v.linear_mps = 2.5 * e;
-    if (v.linear_mps.norm() > 0.2) v.linear_mps *= 0.2 / v.linear_mps.norm();
-    v.angular_radps.z() = std::clamp(2.5 * e_yaw, -1.5, 1.5);
+    const StartReturnStep step = start_return_step(arm.T_base_tool(), T_start, 2.5, 0.2, 1.5);
+    if (step.arrived) break;
+    const Twist& v = step.twist;
     arm.command_twist(v);
     gripper.command_width(gripper.state().max_width_m, gripper.geometry().grip_force_n);
     const double t_next = world.clock().now_s() + period_s;

@@ -11,6 +11,7 @@
 #include "ggtwin/safety_limits.h"
 #include "ggtwin/seed_derivation.h"
 #include "ggtwin/sim/kinematic_error.h"
+#include "start_return.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -88,26 +89,19 @@ void return_real_arm_to_start(Rig& rig, const Eigen::Isometry3d& T_start, double
   Gripper& gripper = rig.gripper();
   const SafetyLimits safety(rig.scenario().safety);
   Ticker tick(rig, control_rate_hz);
-  const double start_yaw = std::atan2(T_start.linear()(1, 0), T_start.linear()(0, 0));
   const double t_end = rig.clock().now_s() + timeout_s;
-  double left_m = 0.0;
   while (true) {
     const Eigen::Isometry3d T = arm.T_base_tool();
-    const Eigen::Vector3d e = T_start.translation() - T.translation();
-    const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
-    const double e_yaw = std::remainder(start_yaw - yaw, 2.0 * std::numbers::pi);
-    left_m = e.norm();
-    if (left_m < 0.003 && std::abs(e_yaw) < 0.02) break;
+    const StartReturnStep step = start_return_step(T, T_start, 2.0, 0.0, 1.0);
+    if (step.arrived) break;
     if (rig.clock().now_s() > t_end || !safety.armed()) {
       arm.stop();
       throw PluginError("the arm did not return to its start pose (" +
-                        std::to_string(std::lround(1000.0 * left_m)) + " mm away after " +
+                        std::to_string(std::lround(1000.0 * step.distance_m)) + " mm away after " +
                         std::to_string(timeout_s) + " s" +
                         (safety.armed() ? std::string() : ", safety disarmed") + ")");
     }
-    Twist v;
-    v.linear_mps = 2.0 * e;
-    v.angular_radps.z() = std::clamp(2.0 * e_yaw, -1.0, 1.0);
+    const Twist& v = step.twist;
     arm.command_twist(safety.limit(v, T.translation(), tick.period_s()));
     gripper.command_width(gripper.state().max_width_m, gripper.geometry().grip_force_n);
     tick.wait();
