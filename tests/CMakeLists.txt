@@ -9,6 +9,7 @@ function(ggtwin_add_test_suite name dir)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE
     GGTWIN_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
     GGTWIN_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

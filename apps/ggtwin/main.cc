@@ -1,6 +1,7 @@
 // ggtwin: GG-CNN closed-loop grasping in a Bullet digital twin. Exit codes: 0 success,
 // 2 bad input or configuration, 1 any other failure; errors are one line on stderr.
 #include <malloc.h>
+#include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
   // 19 ms pipeline (measured, 2 threads). Keeping them in the heap removes that.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // Past a file size limit a write fails with EFBIG, which the writers report as they
+  // report a full disk, instead of the signal killing the process without a word.
+  signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ggtwin: GG-CNN grasp synthesis and closed-loop grasping in a physics digital twin"};
   app.set_version_flag("--version", std::string("ggtwin ") + GGTWIN_VERSION_STRING);
   std::string log_level = "warn";

@@ -20,7 +20,7 @@ void write_file_atomically(const std::filesystem::path& path,
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
       if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
       write(out);
-      out.flush();
+      out.close();  // flushes: a full disk shows here, not in a destructor that cannot say so
       if (!out) throw std::runtime_error(path.string() + ": write failed (disk full?)");
     }
     std::filesystem::rename(tmp, path);

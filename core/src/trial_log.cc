@@ -37,7 +37,10 @@ TrialLog::TrialLog(std::filesystem::path file) : file_(std::move(file)) {
       pos = nl + 1;
       if (line.empty()) continue;
       const auto j = nlohmann::json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object() || !j.contains("job") || !j.contains("job_lines")) {
+      // "job" an index and "job_lines" a count: anything else is not a line this log wrote.
+      if (j.is_discarded() || !j.is_object() || !j.contains("job") || !j.contains("job_lines") ||
+          !j["job"].is_number_integer() || !j["job_lines"].is_number_integer() ||
+          j["job_lines"].get<std::int64_t>() < 1) {
         throw InputError(file_.string() + ":" + std::to_string(line_no) +
                          ": not a trial record of ggtwin (move the file away to start afresh)");
       }
@@ -71,13 +74,21 @@ void TrialLog::append_job(const std::vector<std::string>& lines) {
   std::string text;
   for (const auto& l : lines) text += l + "\n";
   std::lock_guard lock(mutex_);
+  // A write cut short (disk full, file size limit) is undone, so the file keeps whole
+  // jobs only, as if this one had never been begun.
+  const off_t before = ::lseek(fd_, 0, SEEK_END);
   const char* p = text.data();
   std::size_t left = text.size();
   while (left > 0) {
     const ssize_t n = ::write(fd_, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error("cannot write " + file_.string() + ": " + std::strerror(errno));
+      const int err = errno;
+      if (before >= 0 && ::ftruncate(fd_, before) != 0) {
+        throw std::runtime_error("cannot write " + file_.string() + ": " + std::strerror(err) +
+                                 "; its last job is torn (a resume drops it)");
+      }
+      throw std::runtime_error("cannot write " + file_.string() + ": " + std::strerror(err));
     }
     p += n;
     left -= static_cast<std::size_t>(n);

@@ -6,6 +6,7 @@
 
 #include "cli_process.h"
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin::test {
 namespace {
@@ -18,7 +19,8 @@ nlohmann::json stats(const std::string& extra) {
 }
 
 TEST(SensorStatsCli, PrintsTheTwinBesideTheRealFrames) {
-  if (!find_shared_data("real_depth")) GTEST_SKIP() << "real_depth not in the shared data";
+  if (!find_shared_data("real_depth"))
+    GGTWIN_SKIP_MISSING_DATA("real_depth not in the shared data");
   const nlohmann::json j = stats("");
   for (const char* group : {"table", "bin"}) {
     const auto& g = j["real"]["groups"][group];
@@ -36,7 +38,8 @@ TEST(SensorStatsCli, PrintsTheTwinBesideTheRealFrames) {
 }
 
 TEST(SensorStatsCli, TheRandomisationShowsInTheTwinsFigures) {
-  if (!find_shared_data("real_depth")) GTEST_SKIP() << "real_depth not in the shared data";
+  if (!find_shared_data("real_depth"))
+    GGTWIN_SKIP_MISSING_DATA("real_depth not in the shared data");
   const nlohmann::json on = stats(""), off = stats("--no-sensor-randomisation --no-distractors");
   // The plain SR300 quantises to 1/8 mm; other classes add 1 mm and 0.1 mm steps.
   EXPECT_NEAR(off["twin"]["depth_step_m"].get<double>(), 0.000125, 1e-6);

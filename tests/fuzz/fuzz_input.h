@@ -17,9 +17,8 @@
 namespace ggtwin::fuzz {
 
 inline std::filesystem::path scratch_file(const char* suffix) {
-  static const std::filesystem::path p = std::filesystem::temp_directory_path() /
-                                         ("ggtwin_fuzz_" + std::to_string(::getpid()) + suffix);
-  return p;
+  return std::filesystem::temp_directory_path() /
+         ("ggtwin_fuzz_" + std::to_string(::getpid()) + suffix);
 }
 
 inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t size,
@@ -31,11 +30,15 @@ inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t s
 }
 
 // Runs `parse`; an InputError is the refusal bad input gets, anything else aborts.
+// With GGTWIN_FUZZ_SHOW set, says what became of each input (for checking seeds).
 template <class F>
 void expect_refusal_or_success(F parse) {
+  static const bool show = std::getenv("GGTWIN_FUZZ_SHOW") != nullptr;
   try {
     parse();
-  } catch (const InputError&) {
+    if (show) std::fprintf(stderr, "accepted\n");
+  } catch (const InputError& e) {
+    if (show) std::fprintf(stderr, "refused: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "not an InputError: %s\n", e.what());
     std::abort();

@@ -3,6 +3,7 @@
 // (seeds and the regressions fuzzing found) through the same entry point.
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     for (const auto& e : std::filesystem::recursive_directory_iterator(argv[i])) {
       if (!e.is_regular_file()) continue;
+      if (std::getenv("GGTWIN_FUZZ_SHOW") != nullptr)
+        std::fprintf(stderr, "%s: ", e.path().filename().c_str());
       std::ifstream in(e.path(), std::ios::binary);
       const std::vector<char> bytes{std::istreambuf_iterator<char>(in),
                                     std::istreambuf_iterator<char>()};

@@ -10,6 +10,7 @@
 #include "ggcnn/reference_forward.h"
 #include "ggtwin/npy.h"
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 #include "test_models.h"
 
 namespace ggcnn {
@@ -41,7 +42,8 @@ double max_abs_diff(const std::vector<float>& a, const std::vector<double>& b) {
 void check_official(Architecture a) {
   const std::string rel = std::string("weights/") + architecture_name(a) + "_cornell/npy";
   const auto dir = ggtwin::find_shared_data(rel);
-  if (!dir) GTEST_SKIP() << "shared data " << rel << " not found (set GGTWIN_SHARED_DATA)";
+  if (!dir)
+    GGTWIN_SKIP_MISSING_DATA("shared data " << rel << " not found (set GGTWIN_SHARED_DATA)");
   NetworkModel m = make_layout(a);
   load_npy_dir(m, *dir);
   if (::testing::Test::HasFatalFailure()) return;

@@ -10,6 +10,7 @@
 #include "cli_process.h"
 #include "ggtwin/npy.h"
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin {
 namespace {
@@ -19,11 +20,11 @@ const char* kJacquardView =
     "0_1a9fa4c269cfcc1b738e43095496b061_perfect_depth.tiff";
 const char* kGgcnnWeights = "weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt";
 
-#define REQUIRE_SHARED(rel)                                              \
-  const auto rel##_path = find_shared_data(rel);                         \
-  if (!rel##_path) {                                                     \
-    GTEST_SKIP() << "shared data absent: " << (shared_data_dir() / rel); \
-  }                                                                      \
+#define REQUIRE_SHARED(rel)                                                        \
+  const auto rel##_path = find_shared_data(rel);                                   \
+  if (!rel##_path) {                                                               \
+    GGTWIN_SKIP_MISSING_DATA("shared data absent: " << (shared_data_dir() / rel)); \
+  }                                                                                \
   static_assert(true)
 
 // A 640x480 scene: table at 0.45 m, a 0.05 m box in the middle.

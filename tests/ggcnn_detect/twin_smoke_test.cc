@@ -10,19 +10,20 @@
 #include "cli_process.h"
 #include "ggtwin/npy.h"
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin {
 namespace {
 
 TEST(TwinSmoke, OpenLoopAttemptRunsThroughEveryTwinPlugin) {
   if (!find_shared_data("weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt")) {
-    GTEST_SKIP() << "shared data absent (official GG-CNN weights): " << shared_data_dir();
+    GGTWIN_SKIP_MISSING_DATA("shared data absent (official GG-CNN weights): " << shared_data_dir());
   }
   const auto out = test::scratch_dir("twin_smoke");
   const auto scenario = std::filesystem::path(GGTWIN_TEST_SOURCE_DIR) / ".." / "apps" /
                         "scenarios" / "smoke_twin.yaml";
   const auto r = test::run_ggtwin("run " + scenario.string() + " --out " + out.string());
-  if (r.output.find("no EGL display") != std::string::npos) GTEST_SKIP() << r.output;
+  if (r.output.find("no EGL display") != std::string::npos) GGTWIN_SKIP_MISSING_TOOL(r.output);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out / "summary.json");
   const auto s = nlohmann::json::parse(in);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 
 namespace ggcnn_io_test {
 
@@ -78,7 +79,8 @@ std::string message_of(F&& f) {
 #define GGCNN_IO_REQUIRE_SHARED(var, relative)                                                 \
   const std::optional<std::filesystem::path> var##_found = ggtwin::find_shared_data(relative); \
   if (!var##_found) {                                                                          \
-    GTEST_SKIP() << "shared data " << (relative) << " not found under "                        \
-                 << ggtwin::shared_data_dir() << " (set GGTWIN_SHARED_DATA)";                  \
+    GGTWIN_SKIP_MISSING_DATA("shared data " << (relative) << " not found under "               \
+                                            << ggtwin::shared_data_dir()                       \
+                                            << " (set GGTWIN_SHARED_DATA)");                   \
   }                                                                                            \
   const std::filesystem::path var = *var##_found

@@ -9,6 +9,7 @@
 #include "ggcnn/architectures.h"
 #include "ggcnn/model_error.h"
 #include "io_test_support.h"
+#include "support/file_size_limit.h"
 
 namespace {
 
@@ -172,6 +173,21 @@ TEST(ModelFile, OverwriteReplacesTheFileAndLeavesNoTemporary) {
   const ggcnn::NetworkModel second = random_model(Architecture::ggcnn2, 10);
   ggcnn::write_model_file(dir / "m.ggcnn", second);
   expect_same_model(second, ggcnn::read_model_file(dir / "m.ggcnn"));
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"m.ggcnn"}));
+}
+
+TEST(ModelFile, AFullDiskIsAModelErrorAndLeavesTheOldFileWhole) {
+  ScratchDir dir;
+  ggcnn::write_model_file(dir / "m.ggcnn", random_model(Architecture::ggcnn, 11));
+  const std::string old_bytes = read_bytes(dir / "m.ggcnn");
+  // The file size limit stands in for a full disk: the new model's writes fail midway.
+  const int rc = ggtwin_test::run_with_file_size_limit(4096, [&] {
+    const std::string msg = message_of<ModelError>(
+        [&] { ggcnn::write_model_file(dir / "m.ggcnn", random_model(Architecture::ggcnn2, 12)); });
+    return msg.find("cannot write model file") != std::string::npos ? 0 : 3;
+  });
+  ASSERT_EQ(rc, 0);
+  EXPECT_EQ(read_bytes(dir / "m.ggcnn"), old_bytes);
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"m.ggcnn"}));
 }
 

@@ -12,6 +12,7 @@
 #include "ggtwin/dataset/grasp_dataset.h"
 #include "ggtwin/error.h"
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin::dataset {
 namespace {
@@ -138,7 +139,8 @@ TEST(GgtwinReader, SuccessfulGraspsArePositives) {
 
 TEST(JacquardReader, ReadsTheSharedSamples) {
   const auto root = find_shared_data("jacquard_samples");
-  if (!root) GTEST_SKIP() << "shared data jacquard_samples not found (set GGTWIN_SHARED_DATA)";
+  if (!root)
+    GGTWIN_SKIP_MISSING_DATA("shared data jacquard_samples not found (set GGTWIN_SHARED_DATA)");
   const auto ds = open_dataset("jacquard:" + root->string());
   ASSERT_EQ(ds->size(), 23u);
   const GraspSample s = ds->load(0);

@@ -10,6 +10,7 @@
 #include "cli_process.h"
 #include "ggtwin/npy.h"
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin::test {
 namespace {
@@ -99,7 +100,8 @@ TEST(MaskEvalCli, OfficialWeightsOnTheRealFrames) {
   const auto weights =
       find_shared_data("weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt");
   const auto frames = find_shared_data("real_depth");
-  if (!weights || !frames) GTEST_SKIP() << "official weights or real_depth not in the shared data";
+  if (!weights || !frames)
+    GGTWIN_SKIP_MISSING_DATA("official weights or real_depth not in the shared data");
   const ProcessResult r = run_ggtwin("eval --model " + weights->string() +
                                      " --dataset masks:" + frames->string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -118,7 +120,7 @@ TEST(MaskEvalCli, FineTunedModelOnTheRealFrames) {
   const auto model = std::filesystem::path(GGTWIN_TEST_SOURCE_DIR) / ".." / "plugins" / "ggcnn" /
                      "models" / "ggcnn_cornell_twin_ft.ggcnn";
   const auto frames = find_shared_data("real_depth");
-  if (!frames) GTEST_SKIP() << "real_depth not in the shared data";
+  if (!frames) GGTWIN_SKIP_MISSING_DATA("real_depth not in the shared data");
   const ProcessResult r = run_ggtwin("eval --model " + model.string() +
                                      " --dataset masks:" + frames->string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;

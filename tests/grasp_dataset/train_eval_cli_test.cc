@@ -7,6 +7,7 @@
 
 #include "cli_process.h"
 #include "ggtwin/shared_data.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin::test {
 namespace {
@@ -34,7 +35,7 @@ TEST(TrainEvalCli, BadInputExitsTwoWithOneLine) {
 TEST(TrainEvalCli, EvalOfAMissingDatasetNamesIt) {
   const auto weights =
       find_shared_data("weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt");
-  if (!weights) GTEST_SKIP() << "official GG-CNN weights not in the shared data";
+  if (!weights) GGTWIN_SKIP_MISSING_DATA("official GG-CNN weights not in the shared data");
   const ProcessResult r =
       run_ggtwin("eval --model " + weights->string() + " --dataset jacquard:/nonexistent/jq");
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -45,7 +46,8 @@ TEST(TrainEvalCli, OfficialWeightsOnTheJacquardSamples) {
   const auto weights =
       find_shared_data("weights/ggcnn_cornell/ggcnn_epoch_23_cornell_statedict.pt");
   const auto samples = find_shared_data("jacquard_samples");
-  if (!weights || !samples) GTEST_SKIP() << "official weights or jacquard_samples not found";
+  if (!weights || !samples)
+    GGTWIN_SKIP_MISSING_DATA("official weights or jacquard_samples not found");
   const ProcessResult r = run_ggtwin("eval --model " + weights->string() +
                                      " --dataset jacquard:" + samples->string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -10,6 +10,7 @@
 
 #include "protocol_test_support.h"
 #include "slurm_cluster.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin::test {
 namespace {
@@ -25,9 +26,8 @@ std::int64_t complete_jobs_in(const std::filesystem::path& shard) {
 
 TEST(SlurmCampaign, AnArrayRunsACancelledShardIsResubmittedAndTheMergeEqualsOneMachine) {
   if (!SlurmCluster::available()) {
-    if (std::getenv("CI") != nullptr)
-      FAIL() << "Slurm is not installed (scripts/setup-debian.sh installs slurm-wlm and munge)";
-    GTEST_SKIP() << "Slurm is not installed (scripts/setup-debian.sh installs slurm-wlm and munge)";
+    GGTWIN_SKIP_MISSING_TOOL(
+        "Slurm is not installed (scripts/setup-debian.sh installs slurm-wlm and munge)");
   }
   const std::filesystem::path scenario =
       std::filesystem::path(GGTWIN_SOURCE_DIR) / "apps" / "scenarios" / "static_household.yaml";

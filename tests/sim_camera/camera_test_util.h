@@ -12,6 +12,7 @@
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/render_depth.h"
 #include "ggtwin/transforms.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin::sim::test {
 
@@ -60,10 +61,10 @@ inline std::unique_ptr<DepthRenderer> try_renderer(const std::string& backend, s
 }  // namespace ggtwin::sim::test
 
 // Skips the test, saying why, when the EGL backend cannot open a display.
-#define GGTWIN_RENDERER_OR_SKIP(var, backend)                                           \
-  std::string var##_why;                                                                \
-  auto var = ::ggtwin::sim::test::try_renderer(backend, &var##_why);                    \
-  if (!var) {                                                                           \
-    if (std::string(backend) == "egl") GTEST_SKIP() << "no EGL display: " << var##_why; \
-    FAIL() << var##_why;                                                                \
+#define GGTWIN_RENDERER_OR_SKIP(var, backend)                                                     \
+  std::string var##_why;                                                                          \
+  auto var = ::ggtwin::sim::test::try_renderer(backend, &var##_why);                              \
+  if (!var) {                                                                                     \
+    if (std::string(backend) == "egl") GGTWIN_SKIP_MISSING_TOOL("no EGL display: " << var##_why); \
+    FAIL() << var##_why;                                                                          \
   }

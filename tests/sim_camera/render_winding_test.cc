@@ -15,6 +15,7 @@
 #include "ggtwin/sim/object_manifest.h"
 #include "ggtwin/sim/object_shape.h"
 #include "ggtwin/sim/render_mesh.h"
+#include "support/skip_in_ci.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -91,7 +92,7 @@ TEST(Winding, CullingBackFacesKeepsTheEglDepth) {
     o.cull_back_faces = true;
     culled = make_depth_renderer(o);
   } catch (const InputError& e) {
-    GTEST_SKIP() << "no EGL display: " << e.what();
+    GGTWIN_SKIP_MISSING_TOOL("no EGL display: " << e.what());
   }
   const CameraIntrinsics k = sr300_intrinsics();
   int compared = 0;

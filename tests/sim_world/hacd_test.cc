@@ -16,6 +16,7 @@
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/mesh_hacd.h"
 #include "ggtwin/sim/object_manifest.h"
+#include "support/skip_in_ci.h"
 #include "test_paths.h"
 
 namespace ggtwin::sim {
@@ -195,8 +196,9 @@ TEST(Hacd, BadOptionsAreConfigErrors) {
 TEST(Hacd, DexNetMeshLoadsQuicklyAndSettles) {
   const auto file = find_shared_data("objects_dexnet_adversarial/pawn.obj");
   if (!file) {
-    GTEST_SKIP() << "objects_dexnet_adversarial/pawn.obj not found under " << shared_data_dir()
-                 << " (set GGTWIN_SHARED_DATA); skipping the HACD Dex-Net test";
+    GGTWIN_SKIP_MISSING_DATA("objects_dexnet_adversarial/pawn.obj not found under "
+                             << shared_data_dir()
+                             << " (set GGTWIN_SHARED_DATA); skipping the HACD Dex-Net test");
   }
   ObjectSpec spec;
   spec.name = "pawn";

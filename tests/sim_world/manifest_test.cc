@@ -10,6 +10,7 @@
 #include "ggtwin/sim/bullet_world.h"
 #include "ggtwin/sim/mesh_io.h"
 #include "ggtwin/sim/object_manifest.h"
+#include "support/skip_in_ci.h"
 #include "test_paths.h"
 
 namespace ggtwin::sim {
@@ -160,8 +161,9 @@ TEST(SharedMeshes, LoadAndSettleWhereTheSharedDataIsPresent) {
                                "collision.obj") ||
       !std::filesystem::exists(shared_data_dir() / "objects_dexnet_adversarial" / "pawn.obj") ||
       !std::filesystem::exists(shared_data_dir() / "bullet3_pybullet_data" / "random_urdfs")) {
-    GTEST_SKIP() << "shared data not found under " << shared_data_dir()
-                 << " (set GGTWIN_SHARED_DATA); skipping the shared-mesh test";
+    GGTWIN_SKIP_MISSING_DATA("shared data not found under "
+                             << shared_data_dir()
+                             << " (set GGTWIN_SHARED_DATA); skipping the shared-mesh test");
   }
   const ObjectManifest m = load_object_manifest(std::filesystem::path(GGTWIN_SOURCE_DIR) /
                                                 "objects" / "shared_meshes.yaml");

@@ -142,7 +142,9 @@ void FusedPhaseHeads::pixel_generic(const float* phases, float* out, std::size_t
 // the intrinsic code only.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#if !defined(__clang__)  // a GCC-only warning; clang (the fuzz build) has no such group
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 namespace {
 
 // Sum of the 16 lanes (GCC 12's _mm512_reduce_add_ps trips -Wuninitialized).
