@@ -1,14 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# ggtwin_add_test_suite(NAME DIR LIBRARIES ...): one GoogleTest executable from DIR/*_test.cc.
+# ggtwin_add_test_suite(NAME DIR [PATTERN GLOB] [EXCLUDE GLOB] LIBRARIES...): one
+# GoogleTest executable from DIR/GLOB (default *_test.cc), less what EXCLUDE matches.
 function(ggtwin_add_test_suite name dir)
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc")
+  cmake_parse_arguments(PARSE_ARGV 2 SUITE "" "PATTERN;EXCLUDE" "")
+  if(NOT SUITE_PATTERN)
+    set(SUITE_PATTERN "*_test.cc")
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${SUITE_PATTERN}")
+  if(SUITE_EXCLUDE)
+    file(GLOB excluded CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${SUITE_EXCLUDE}")
+    if(excluded)
+      list(REMOVE_ITEM sources ${excluded})
+    endif()
+  endif()
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${SUITE_UNPARSED_ARGUMENTS})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE
     GGTWIN_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
@@ -19,12 +30,17 @@ function(ggtwin_add_test_suite name dir)
 endfunction()
 
 add_subdirectory(core)
-ggtwin_add_test_suite(ggtwin_core_tests core ggtwin::core)
-target_compile_definitions(ggtwin_core_tests PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
-target_link_libraries(ggtwin_core_tests PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(ggtwin_core_tests ${GGTWIN_TEST_PLUGIN_TARGETS} ggtwin)
+# ggtwin_core_tests: the core library alone (what the sanitizer builds run);
+# ggtwin_cli_tests (*_cli_test.cc): the ggtwin app with the real plugins.
+ggtwin_add_test_suite(ggtwin_core_tests core EXCLUDE "*_cli_test.cc" ggtwin::core)
+ggtwin_add_test_suite(ggtwin_cli_tests core PATTERN "*_cli_test.cc" ggtwin::core)
 get_property(ggtwin_plugin_targets GLOBAL PROPERTY GGTWIN_PLUGIN_TARGETS)
-add_dependencies(ggtwin_core_tests ${ggtwin_plugin_targets})
+foreach(suite ggtwin_core_tests ggtwin_cli_tests)
+  target_compile_definitions(${suite} PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
+  target_link_libraries(${suite} PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(${suite} ${GGTWIN_TEST_PLUGIN_TARGETS})
+endforeach()
+add_dependencies(ggtwin_cli_tests ggtwin ${ggtwin_plugin_targets})
 
 # The layering (apps -> plugins -> sim -> core): no include runs back up.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

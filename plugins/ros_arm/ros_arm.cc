@@ -2,10 +2,10 @@
 // kinova_msgs/PoseVelocity on /<robot>_driver/in/cartesian_velocity at 100 Hz from its
 // own thread (the latest command while fresh, zero after: a watchdog) and reads
 // geometry_msgs/PoseStamped from /<robot>_driver/out/tool_pose. A driver that stops
-// publishing is detected on the next cycle: zero is sent and the run ends with the
-// reason. Motion is refused until the scenario arms the plugin (`armed: true`).
-// tool_force_n comes from geometry_msgs/WrenchStamped on out/tool_wrench (the driver's
-// Cartesian force estimate, base frame). A driver that never publishes it (no force
+// publishing is detected on the next cycle, and so is a master that stops answering:
+// zero is sent and the run ends with the reason. Motion is refused until the scenario arms the
+// plugin (`armed: true`). tool_force_n comes from geometry_msgs/WrenchStamped on out/tool_wrench
+// (the driver's Cartesian force estimate, base frame). A driver that never publishes it (no force
 // estimation) leaves it nullopt, and the controllers fall back to finger contact.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
@@ -16,6 +16,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "frozen_reading.h"
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
 #include "ggtwin/transforms.h"
@@ -64,6 +65,7 @@ class RosArm final : public ggtwin::Arm {
       if (!(p.get_double(k, 1.0) > 0.0)) p.fail(k, "must be positive");
     }
     twist_.set_timeout(command_timeout_s);
+    frozen_ = ggtwin::hw::FrozenReadingWatch(pose_timeout_s_, 0.005);
     // Read one by one: the order of function arguments is unspecified, the listing's is not.
     const Eigen::Vector3d tool_xyz =
         p.get_vector("tool_xyz_m", Eigen::Vector3d::Zero(),
@@ -86,22 +88,29 @@ class RosArm final : public ggtwin::Arm {
     node_->start_spinning();
     std::unique_lock lock(mutex_);
     if (!cv_.wait_for(lock, std::chrono::duration<double>(startup_timeout_s),
-                      [this] { return pose_.has_value(); })) {
+                      [this] { return pose_.has_value() || !pose_fault_.empty(); })) {
       throw ggtwin::InputError("ros_arm: no geometry_msgs/PoseStamped on " + pose_topic_ +
                                " within " + std::to_string(startup_timeout_s) +
                                " s (is the kinova driver running?)");
     }
+    if (!pose_fault_.empty()) throw ggtwin::InputError("ros_arm: " + pose_fault_);
   }
   void activate() override {
-    thread_.start(rate_hz_, [this] { publish(twist_.get()); });
+    master_.start();
+    // Zero from the first cycle after the master is seen gone.
+    thread_.start(rate_hz_, [this] {
+      publish(master_.lost().empty() && fault().empty() ? twist_.get() : ggtwin::Twist::zero());
+    });
   }
   void deactivate() override {
     twist_.reset();
     thread_.stop();
+    master_.stop();
     publish(ggtwin::Twist::zero());
   }
   void cleanup() override {
     thread_.stop();
+    master_.stop();
     sub_.shutdown();
     wrench_sub_.shutdown();
     pub_.shutdown();
@@ -110,7 +119,17 @@ class RosArm final : public ggtwin::Arm {
   ~RosArm() override { cleanup(); }
 
   [[nodiscard]] Eigen::Isometry3d T_base_tool() const override {
+    if (const std::string gone = master_.lost(); !gone.empty()) {
+      twist_.reset();
+      publish(ggtwin::Twist::zero());
+      throw std::runtime_error("ros_arm: " + gone + "; arm commanded to zero");
+    }
     std::lock_guard lock(mutex_);
+    if (!pose_fault_.empty()) {
+      twist_.reset();
+      publish(ggtwin::Twist::zero());
+      throw std::runtime_error("ros_arm: " + pose_fault_ + "; arm commanded to zero");
+    }
     const double age_s = std::chrono::duration<double>(Clock::now() - pose_stamp_).count();
     if (age_s > pose_timeout_s_) {
       // The driver is gone: nothing may move on a stale pose.
@@ -151,6 +170,10 @@ class RosArm final : public ggtwin::Arm {
   }
 
  private:
+  [[nodiscard]] std::string fault() const {
+    std::lock_guard lock(mutex_);
+    return pose_fault_;
+  }
   void publish(const ggtwin::Twist& v) const {
     kinova_msgs::PoseVelocity m;
     m.twist_linear_x = static_cast<float>(v.linear_mps.x());
@@ -168,6 +191,14 @@ class RosArm final : public ggtwin::Arm {
     T.translation() = Eigen::Vector3d(t.x, t.y, t.z);
     T.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
     std::lock_guard lock(mutex_);
+    if (!pose_fault_.empty()) return;  // the first fault is the one reported
+    if (!T.matrix().allFinite()) {
+      pose_fault_ = "the tool pose on " + pose_topic_ + " is not finite";
+      cv_.notify_all();
+      return;
+    }
+    pose_fault_ = frozen_.update({t.x, t.y, t.z, q.x, q.y, q.z}, twist_.get().linear_mps.norm());
+    if (!pose_fault_.empty()) pose_fault_ += " on " + pose_topic_;
     pose_ = T;
     pose_stamp_ = Clock::now();
     cv_.notify_all();
@@ -181,6 +212,7 @@ class RosArm final : public ggtwin::Arm {
     force_stamp_ = Clock::now();
   }
 
+  ggtwin::ros_bridge::MasterWatch master_;
   std::string velocity_topic_, pose_topic_, wrench_topic_;
   double rate_hz_ = 100.0;
   double pose_timeout_s_ = 0.5;
@@ -193,6 +225,10 @@ class RosArm final : public ggtwin::Arm {
   ros::Subscriber sub_, wrench_sub_;
   mutable ggtwin::hw::FreshCommand<ggtwin::Twist> twist_{ggtwin::Twist::zero(), 0.05};
   ggtwin::hw::PeriodicThread thread_;
+  // A pose that is not finite or frozen (frozen_reading.h; pose_timeout_s long): the
+  // fault, after which only zero is sent. Guarded by mutex_.
+  std::string pose_fault_;
+  ggtwin::hw::FrozenReadingWatch frozen_{0.5, 0.005};
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::optional<Eigen::Isometry3d> pose_;

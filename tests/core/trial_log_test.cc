@@ -5,6 +5,8 @@
 
 #include <fstream>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "ggtwin/error.h"
 
@@ -55,6 +57,31 @@ TEST(TrialLog, TornTailAndIncompleteJobAreDropped) {
   log.append_job({R"({"job":1,"job_lines":1})"});
   EXPECT_EQ(slurp(f), std::string(R"({"job":0,"job_lines":1,"x":0})") + "\n" +
                           R"({"job":1,"job_lines":1})" + "\n");
+}
+
+TEST(TrialLog, JobsAppendedFromSeveralThreadsAreEachWholeOnResume) {
+  const auto f = fresh_file("threads");
+  {
+    TrialLog log(f);
+    std::vector<std::thread> writers;
+    for (int t = 0; t < 4; ++t) {
+      writers.emplace_back([&log, t] {
+        for (int k = 0; k < 25; ++k) {
+          const std::string job = std::to_string(t * 25 + k);
+          log.append_job({R"({"job":)" + job + R"(,"job_lines":2,"part":1})",
+                          R"({"job":)" + job + R"(,"job_lines":2,"part":2})"});
+        }
+      });
+    }
+    for (auto& w : writers) w.join();
+  }
+  const TrialLog again(f);
+  ASSERT_EQ(again.resumed().size(), 100u);
+  for (const auto& [job, lines] : again.resumed()) {
+    ASSERT_EQ(lines.size(), 2u) << "job " << job;
+    EXPECT_NE(lines[0].find("\"part\":1"), std::string::npos) << "job " << job << " interleaved";
+    EXPECT_NE(lines[1].find("\"part\":2"), std::string::npos) << "job " << job << " interleaved";
+  }
 }
 
 TEST(TrialLog, ForeignFileIsRefusedWithItsLine) {

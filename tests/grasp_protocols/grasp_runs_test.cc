@@ -68,48 +68,47 @@ std::size_t complete_lines(const std::filesystem::path& dir) {
   return n;
 }
 
-TEST(GraspRuns, AKilledRunResumesWithNoAttemptLostOrRepeated) {
-  const auto scenario = write_scenario("resume", blocks_scenario("static", "[open_loop]", 3));
+TEST(GraspRuns, TwentyKillsAtRandomMomentsLoseAndRepeatNoAttempt) {
+  // 2 objects x 15 attempts: enough work that 20 kills land before the run ends.
+  const auto scenario = write_scenario("resume", blocks_scenario("static", "[open_loop]", 15));
   const auto base = scenario.parent_path();
-  ASSERT_EQ(run_ggtwin(run_args(scenario, base / "clean", 1)).exit_code, 0);
+  ASSERT_EQ(run_ggtwin(run_args(scenario, base / "clean", 2)).exit_code, 0);
   const auto clean = trials_without_timing(base / "clean");
-  ASSERT_EQ(clean.size(), 6u);
+  ASSERT_EQ(clean.size(), 30u);
 
-  // Killed (SIGKILL) at seeded random moments, each time resumed, until it finishes: once
-  // a round has committed a job, 0 to 600 ms later, so a kill lands anywhere in the next
-  // job, its commit included.
+  // Killed (SIGKILL) 20 times at seeded random moments and resumed each time. Two kills
+  // in three land anywhere from start-up on (loading, planning, mid-attempt); the third
+  // waits for the round's first commit, then 0 to 600 ms, so a kill also lands inside
+  // the next job's commit.
   const auto out = base / "killed";
   std::mt19937 rng(5);
-  std::uniform_int_distribution<int> delay_ms(0, 600);
+  std::uniform_int_distribution<int> delay_ms(0, 600), early_ms(0, 1500), kind(0, 2);
   int kills = 0, partial = 0;
-  bool finished = false;
-  for (int round = 0; round < 20 && !finished; ++round) {
+  while (kills < 20) {
     const std::size_t at_start = complete_lines(out);
     const pid_t pid = spawn_ggtwin(
-        {"run", scenario.string(), "--out", out.string(), "--threads", "1"}, base / "killed.log");
+        {"run", scenario.string(), "--out", out.string(), "--threads", "2"}, base / "killed.log");
     int status = 0;
     bool exited = false;
-    for (int i = 0; i < 1200 && !exited && complete_lines(out) == at_start; ++i) {
+    const bool early = kind(rng) != 0;
+    for (int i = 0; i < 1200 && !exited && !early && complete_lines(out) == at_start; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
       exited = waitpid(pid, &status, WNOHANG) == pid;
     }
     if (!exited) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+      std::this_thread::sleep_for(std::chrono::milliseconds(early ? early_ms(rng) : delay_ms(rng)));
       exited = waitpid(pid, &status, WNOHANG) == pid;
     }
-    if (exited) {
-      finished = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-      ASSERT_TRUE(finished) << "the run failed";
-      break;
-    }
+    ASSERT_FALSE(exited) << "the run ended after " << kills << " kills (status " << status
+                         << "): give it more work";
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
     ++kills;
     const std::size_t n = complete_lines(out);
+    ASSERT_LE(n, clean.size());
     partial += n > 0 && n < clean.size();
   }
-  EXPECT_GE(kills, 2);
-  EXPECT_GE(partial, 1) << "no kill left some but not all attempts on disk";
+  EXPECT_GE(partial, 5) << "too few kills left some but not all attempts on disk";
   // A torn tail, as a kill in the middle of a write leaves one.
   std::ofstream(out / "trials.jsonl", std::ios::app) << R"({"job": 99, "job_li)";
   const auto again = run_ggtwin(run_args(scenario, out, 2));

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "ros_graph.h"
@@ -46,15 +47,16 @@ std::filesystem::path write_scenario(const std::filesystem::path& dir, int max_c
 }
 
 struct Graph {
-  explicit Graph(const std::filesystem::path& dir, const std::string& tag)
+  Graph(const std::filesystem::path& dir, const std::string& tag,
+        const std::vector<std::string>& env = {})
       : log(dir / "twists.txt"),
         driver({test::ros_node("stand_in_kinova_driver").string(), "log=" + log.string(),
                 "__name:=driver_" + tag},
-               dir / "driver.out"),
+               dir / "driver.out", env),
         camera(std::make_unique<Child>(
             std::vector<std::string>{test::ros_node("stand_in_camera_node").string(),
                                      "__name:=camera_" + tag},
-            dir / "camera.out")) {}
+            dir / "camera.out", env)) {}
   std::filesystem::path log;
   Child driver;
   std::unique_ptr<Child> camera;
@@ -105,11 +107,13 @@ TEST(RosBridgeCli, AGraspAttemptRunsEndToEndThroughTheBridge) {
   EXPECT_TRUE(summary["finished"].get<bool>());
 }
 
-// Starts an attempt, waits for the arm to move, then takes `victim` away.
-void lose_mid_attempt(const std::string& tag, bool lose_camera, const std::string& reason) {
-  const auto dir = test::scratch_dir("ros_loss_" + tag);
-  Graph g(dir, tag);
-  Child run = run_ggtwin(write_scenario(dir, 100000), dir);
+// Starts an attempt on `g`, waits for the arm to move, then calls `lose`. The run must
+// end with `reason`; where `stop_within_s` >= 0 the driver must also have been sent only
+// zero from that long after the loss on (plus one slow cycle of slack).
+void lose_mid_attempt(const std::filesystem::path& dir, Graph& g, const std::function<void()>& lose,
+                      const std::string& reason, double stop_within_s,
+                      const std::vector<std::string>& env = {}) {
+  Child run = run_ggtwin(write_scenario(dir, 100000), dir, env);
   ASSERT_TRUE(eventually(
       [&] {
         for (const auto& t : test::read_twist_log(g.log))
@@ -120,35 +124,51 @@ void lose_mid_attempt(const std::string& tag, bool lose_camera, const std::strin
       << run.output();
   ASSERT_FALSE(run.poll().has_value()) << run.output();
   const double lost_at_s = test::wall_now_s();
-  if (lose_camera) {
-    g.camera.reset();
-  } else {
-    g.driver.terminate();
-  }
+  lose();
   const auto rc = run.wait(60.0);
   ASSERT_TRUE(rc.has_value()) << "ggtwin did not end after the loss";
   EXPECT_NE(*rc, 0);
   EXPECT_NE(run.output().find(reason), std::string::npos) << run.output();
-  if (lose_camera) {
-    // The driver saw the arm stopped: the last command is zero and nothing moved after
-    // the loss was detected (frame timeout 0.5 s) plus one slow cycle of slack.
-    const auto twists = test::read_twist_log(g.log);
-    ASSERT_FALSE(twists.empty());
-    EXPECT_TRUE(twists.back().zero());
-    for (const auto& t : twists) {
-      if (t.wall_s > lost_at_s + 0.5 + 1.0) {
-        EXPECT_TRUE(t.zero()) << "moving at " << t.wall_s;
-      }
+  if (stop_within_s < 0.0) return;
+  const auto twists = test::read_twist_log(g.log);
+  ASSERT_FALSE(twists.empty());
+  EXPECT_TRUE(twists.back().zero());
+  for (const auto& t : twists) {
+    if (t.wall_s > lost_at_s + stop_within_s + 1.0) {
+      EXPECT_TRUE(t.zero()) << "moving at " << t.wall_s;
     }
   }
 }
 
 TEST(RosBridgeCli, LosingTheCameraStopsTheArmAndEndsTheAttemptWithTheReason) {
-  lose_mid_attempt("camera", true, "no depth image on /camera/depth/image_rect_raw");
+  const auto dir = test::scratch_dir("ros_loss_camera");
+  Graph g(dir, "camera");
+  // The frame timeout is 0.5 s.
+  lose_mid_attempt(
+      dir, g, [&] { g.camera.reset(); }, "no depth image on /camera/depth/image_rect_raw", 0.5);
 }
 
 TEST(RosBridgeCli, LosingTheDriverEndsTheAttemptWithTheReason) {
-  lose_mid_attempt("driver", false, "kinova driver gone?");
+  const auto dir = test::scratch_dir("ros_loss_driver");
+  Graph g(dir, "driver");
+  lose_mid_attempt(
+      dir, g, [&] { g.driver.terminate(); }, "kinova driver gone?", -1.0);
+}
+
+TEST(RosBridgeCli, LosingTheMasterStopsTheArmAndEndsTheAttemptWithTheReason) {
+  // A master of this test's own: the suite's stays up for the other tests.
+  const auto dir = test::scratch_dir("ros_loss_master");
+  const int port = test::free_loopback_port();
+  const std::vector<std::string> env{"ROS_MASTER_URI=http://127.0.0.1:" + std::to_string(port) +
+                                     "/"};
+  auto master = std::make_unique<Child>(
+      std::vector<std::string>{GGTWIN_ROSMASTER, "--core", "-p", std::to_string(port)},
+      dir / "rosmaster.log");
+  ASSERT_TRUE(eventually([port] { return test::port_open(port); }, 60.0)) << master->output();
+  Graph g(dir, "master", env);
+  // Two missed checks at 2 Hz: seen gone within about 1 s.
+  lose_mid_attempt(
+      dir, g, [&] { master.reset(); }, "ROS master at", 1.0, env);
 }
 
 TEST(RosBridgeCli, NoMasterIsAClearInputError) {

@@ -164,6 +164,55 @@ TEST(RosArm, StreamsAt100HzWithAWatchdogAndStopsWhenTheDriverGoes) {
   EXPECT_NE(reason.find("commanded to zero"), std::string::npos);
 }
 
+// Commands the arm forward until reading its pose fails; the failure's message.
+std::string move_until_stopped(Arm& a) {
+  std::string reason;
+  eventually(
+      [&] {
+        try {
+          a.command_twist(forward(0.05));
+          (void)a.T_base_tool();
+        } catch (const std::runtime_error& e) {
+          reason = e.what();
+        }
+        return !reason.empty();
+      },
+      60.0);
+  return reason;
+}
+
+// The driver's pose goes bad 5 s after it starts: the arm stops and the run ends with
+// the reason; what the driver is sent from then on is zero.
+void expect_pose_fault_stops_the_arm(const std::string& fault, const std::string& reason_part) {
+  const auto dir = test::scratch_dir("ros_arm_" + fault.substr(0, fault.find(':')));
+  const auto log = dir / "twists.txt";
+  auto driver = start_driver(fault.substr(0, fault.find(':')), log, {"pose_fault=" + fault});
+  PluginUnderTest arm("ros_arm", PluginKind::arm);
+  arm.configure("armed: true\nstartup_timeout_s: 60\npose_timeout_s: 0.5\n");
+  arm.managed->activate();
+  const std::string reason = move_until_stopped(arm.as<Arm>());
+  EXPECT_NE(reason.find(reason_part), std::string::npos) << reason;
+  EXPECT_NE(reason.find("commanded to zero"), std::string::npos) << reason;
+  const double stopped_at_s = test::wall_now_s();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto twists = test::read_twist_log(log);
+  ASSERT_FALSE(twists.empty());
+  EXPECT_TRUE(twists.back().zero());
+  for (const auto& t : twists) {
+    if (t.wall_s > stopped_at_s + 0.05) {
+      EXPECT_TRUE(t.zero()) << "moving at " << t.wall_s;
+    }
+  }
+}
+
+TEST(RosArm, ANonFiniteToolPoseStopsTheArmAndEndsTheRunWithTheReason) {
+  expect_pose_fault_stops_the_arm("nan:500", "is not finite");
+}
+
+TEST(RosArm, AFrozenToolPoseStopsTheArmAndEndsTheRunWithTheReason) {
+  expect_pose_fault_stops_the_arm("freeze:500", "frozen reading");
+}
+
 TEST(RosArm, SendsOnlyZeroUntilArmed) {
   const auto dir = test::scratch_dir("ros_arm_unarmed");
   const auto log = dir / "twists.txt";

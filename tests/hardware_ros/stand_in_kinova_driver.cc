@@ -6,14 +6,18 @@
 // is below, in the driver's convention (the force the arm exerts: force.z < 0 there).
 // Every velocity message is logged (wall time and the six values) to log=FILE.
 // Arguments: robot=NAME log=FILE x=.. y=.. z=.. (start position; tool pointing down)
-// table_z=.. (m, default 0).
+// table_z=.. (m, default 0). A failing pose: pose_fault=nan:N (from the N-th published
+// pose on, position.x is NaN) or pose_fault=freeze:N (from then on the published pose
+// stays what it was while the arm moves on).
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <ros/ros.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <mutex>
 
 #include "kinova_msgs.h"
@@ -69,6 +73,12 @@ int main(int argc, char** argv) {
   auto wrench_pub = nh.advertise<geometry_msgs::WrenchStamped>(ns + "out/tool_wrench", 1);
   auto vel_sub = nh.subscribe(ns + "in/cartesian_velocity", 10, on_velocity);
   auto finger_sub = nh.subscribe(ns + "in/finger_velocity", 10, on_finger_velocity);
+  const std::string pose_fault = args.str("pose_fault", "");
+  const auto colon = pose_fault.find(':');
+  const std::string fault_kind = pose_fault.substr(0, colon);
+  const long fault_at = colon == std::string::npos ? -1 : std::atol(pose_fault.c_str() + colon + 1);
+  long published = 0;
+  geometry_msgs::PoseStamped frozen_pose;
   ros::WallRate rate(100.0);
   while (ros::ok()) {
     ros::spinOnce();
@@ -92,6 +102,13 @@ int main(int argc, char** argv) {
       wrench.header = pose.header;
       const double push_up_n = table_stiffness_npm * std::max(0.0, table_z_m - t.z());
       wrench.wrench.force.z = -push_up_n;
+    }
+    ++published;
+    const bool faulty = fault_at >= 0 && published >= fault_at;
+    if (faulty && fault_kind == "nan") pose.pose.position.x = std::nan("");
+    if (faulty && fault_kind == "freeze") {
+      if (published == fault_at) frozen_pose = pose;
+      pose.pose = frozen_pose.pose;
     }
     pose_pub.publish(pose);
     finger_pub.publish(fingers);

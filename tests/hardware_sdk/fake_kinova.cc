@@ -7,33 +7,23 @@
 // fingers: FAKE_KINOVA_HOLD_UNITS (where it stops them) and FAKE_KINOVA_HOLD_PATTERN
 // ("10": the first close below 0.2 m holds, the second closes on nothing, repeating).
 // FAKE_KINOVA_START_POSE: "X Y Z ThetaX ThetaY ThetaZ" (m, rad) instead of 0.4 m up,
-// pointing down.
+// pointing down. A pose sensor that fails: FAKE_KINOVA_POSE_FAULT "nan:N" (from the
+// N-th GetCartesianPosition on, X reads NaN) or "freeze:N" (from then on the reading
+// stays what it was while the arm moves on).
 // Test introspection: fake_kinova_stats().
 #include <algorithm>
 #include <cstdlib>
+#include <iterator>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <string>
 
+#include "fake_kinova_stats.h"
 #include "kinova_api.h"
 
 using ggtwin::kinova::CartesianPosition;
 using ggtwin::kinova::TrajectoryPoint;
-
-extern "C" {
-struct FakeKinovaStats {
-  int initialized;        // InitAPI without CloseAPI
-  int control_started;    // StartControlAPI without StopControlAPI
-  int cartesian_control;  // SetCartesianControl called
-  long points;            // accepted CARTESIAN_VELOCITY points
-  long zero_points;       // of which all-zero arm velocity
-  long nonzero_points;    // of which moving
-  long points_since_last_nonzero;
-  float last_velocity[6];  // the last point's X, Y, Z, ThetaX, ThetaY, ThetaZ
-  float pose[6];           // integrated pose (m, rad)
-  float fingers;           // finger 1 position, units
-};
-}
 
 namespace {
 
@@ -42,7 +32,10 @@ FakeKinovaStats g_stats{};
 long g_send_fail_after = -1;
 float g_hold_units = -1.0f;  // < 0: nothing ever between the fingers
 std::string g_hold_pattern = "1";
-long g_closes = 0;  // closes begun below the hold height
+long g_closes = 0;         // closes begun below the hold height
+std::string g_pose_fault;  // "", "nan" or "freeze"
+long g_pose_fault_at = -1;
+float g_frozen_pose[6] = {};
 float g_last_rate = 0.0f;
 bool g_holding = false;
 constexpr float kHoldBelowZ = 0.2f;
@@ -70,6 +63,16 @@ FAKE_API int InitAPI() {
   g_hold_pattern = pattern != nullptr && *pattern != '\0' ? pattern : "1";
   g_closes = 0;
   g_last_rate = 0.0f;
+  g_pose_fault.clear();
+  g_pose_fault_at = -1;
+  if (const char* fault = std::getenv("FAKE_KINOVA_POSE_FAULT")) {
+    const std::string f(fault);
+    const auto colon = f.find(':');
+    if (colon != std::string::npos) {
+      g_pose_fault = f.substr(0, colon);
+      g_pose_fault_at = std::atol(f.c_str() + colon + 1);
+    }
+  }
   g_holding = false;
   g_stats = FakeKinovaStats{};
   g_stats.pose[2] = 0.4f;         // the tool starts 40 cm above the base
@@ -130,6 +133,7 @@ FAKE_API int SendBasicTrajectory(TrajectoryPoint point) {
     g_stats.fingers = next;
   }
   ++g_stats.points;
+  if (g_stats.pose_fault_active && !zero) ++g_stats.moving_points_after_pose_fault;
   if (zero) {
     ++g_stats.zero_points;
     ++g_stats.points_since_last_nonzero;
@@ -144,12 +148,20 @@ FAKE_API int GetCartesianPosition(CartesianPosition& response) {
   if (!g_stats.initialized) return 2001;
   response = CartesianPosition{};
   auto& c = response.Coordinates;
-  c.X = g_stats.pose[0];
-  c.Y = g_stats.pose[1];
-  c.Z = g_stats.pose[2];
-  c.ThetaX = g_stats.pose[3];
-  c.ThetaY = g_stats.pose[4];
-  c.ThetaZ = g_stats.pose[5];
+  ++g_stats.pose_reads;
+  if (g_pose_fault_at >= 0 && g_stats.pose_reads >= g_pose_fault_at && !g_stats.pose_fault_active) {
+    g_stats.pose_fault_active = 1;
+    std::copy(std::begin(g_stats.pose), std::end(g_stats.pose), std::begin(g_frozen_pose));
+  }
+  const bool frozen = g_stats.pose_fault_active && g_pose_fault == "freeze";
+  const float* pose = frozen ? g_frozen_pose : g_stats.pose;
+  c.X = g_stats.pose_fault_active && g_pose_fault == "nan" ? std::numeric_limits<float>::quiet_NaN()
+                                                           : pose[0];
+  c.Y = pose[1];
+  c.Z = pose[2];
+  c.ThetaX = pose[3];
+  c.ThetaY = pose[4];
+  c.ThetaZ = pose[5];
   response.Fingers.Finger1 = g_stats.fingers;
   response.Fingers.Finger2 = g_stats.fingers;
   return ggtwin::kinova::kNoErrorKinova;

@@ -7,25 +7,11 @@
 #include <cmath>
 #include <thread>
 
+#include "fake_kinova_stats.h"
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
 #include "ggtwin/gripper.h"
 #include "hw_test_util.h"
-
-extern "C" {
-struct FakeKinovaStats {
-  int initialized;
-  int control_started;
-  int cartesian_control;
-  long points;
-  long zero_points;
-  long nonzero_points;
-  long points_since_last_nonzero;
-  float last_velocity[6];
-  float pose[6];
-  float fingers;
-};
-}
 
 namespace ggtwin {
 namespace {
@@ -216,6 +202,56 @@ TEST(KinovaArm, ADeviceErrorStopsTheArmAndEndsTheRunWithTheCode) {
   EXPECT_NE(reason.find("arm stopped"), std::string::npos);
   arm.managed.reset();
   EXPECT_EQ(fake.stats().initialized, 0);
+}
+
+// Commands the arm forward until a call fails, and returns the failure's message.
+std::string move_until_stopped(Arm& a) {
+  std::string reason;
+  eventually([&] {
+    try {
+      a.command_twist(forward(0.05));
+      (void)a.T_base_tool();
+    } catch (const std::runtime_error& e) {
+      reason = e.what();
+    }
+    return !reason.empty();
+  });
+  return reason;
+}
+
+TEST(KinovaArm, ANonFinitePoseStopsTheArmInTheSameCycleAndEndsTheRunWithTheReason) {
+  FakeKinova fake;
+  ScopedEnv fault("FAKE_KINOVA_POSE_FAULT", "nan:40");
+  PluginUnderTest arm("kinova_arm", PluginKind::arm);
+  arm.configure(arm_config(true));
+  arm.managed->activate();
+  const std::string reason = move_until_stopped(arm.as<Arm>());
+  EXPECT_NE(reason.find("pose that is not finite"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("arm stopped"), std::string::npos) << reason;
+  const FakeKinovaStats s = fake.stats();
+  ASSERT_EQ(s.pose_fault_active, 1);
+  EXPECT_GT(s.nonzero_points, 0) << "the arm never moved before the fault";
+  // The tick that read the bad pose sent zero: no moving point after the fault.
+  EXPECT_EQ(s.moving_points_after_pose_fault, 0);
+  EXPECT_GT(s.zero_points, 0);
+}
+
+TEST(KinovaArm, AFrozenPoseReadingStopsTheArmOnceItIsSeenAndEndsTheRun) {
+  FakeKinova fake;
+  ScopedEnv fault("FAKE_KINOVA_POSE_FAULT", "freeze:40");
+  PluginUnderTest arm("kinova_arm", PluginKind::arm);
+  arm.configure(arm_config(true));
+  arm.managed->activate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string reason = move_until_stopped(arm.as<Arm>());
+  EXPECT_NE(reason.find("frozen reading"), std::string::npos) << reason;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  // Moving points are sent only until the 0.5 s of unchanged readings are up (about 50
+  // at 100 Hz, more on a loaded machine), then none.
+  const long moving = fake.stats().moving_points_after_pose_fault;
+  EXPECT_GT(moving, 10);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(fake.stats().moving_points_after_pose_fault, moving) << "still moving after the stop";
 }
 
 TEST(KinovaGripper, SharesTheArmSessionAndDrivesTheFingers) {

@@ -263,10 +263,19 @@ class Importer {
           fail("tensor " + name + " is not contiguous (size " + shape_to_string(t.size) +
                ", stride " + shape_to_string(t.stride) + ")");
         }
-        expected_stride *= t.size[d];
-        numel *= t.size[d];
+        // Sizes come from the file: a product past int64 is refused, not wrapped.
+        if (__builtin_mul_overflow(expected_stride, t.size[d], &expected_stride) ||
+            __builtin_mul_overflow(numel, t.size[d], &numel)) {
+          fail("tensor " + name + " has more elements than can be counted (size " +
+               shape_to_string(t.size) + ")");
+        }
       }
-      const std::vector<float>& storage = storages.at(t.storage.key);
+      const auto found = storages.find(t.storage.key);
+      if (found == storages.end()) {
+        fail("tensor " + name + " uses storage " + t.storage.key +
+             ", which the file's storage list does not hold");
+      }
+      const std::vector<float>& storage = found->second;
       if (t.offset < 0 || numel > static_cast<std::int64_t>(storage.size()) ||
           t.offset > static_cast<std::int64_t>(storage.size()) - numel) {
         fail("tensor " + name + " (offset " + std::to_string(t.offset) + ", " +

@@ -30,6 +30,7 @@ Session::Session(const SessionOptions& options)
     : options_(options),
       lib_(options.library, "the Kinova USB API"),
       twist_(Twist::zero(), options.command_timeout_s),
+      frozen_(options.frozen_pose_timeout_s, options.frozen_pose_min_mps),
       finger_velocity_(0.0, options.command_timeout_s) {
   lib_.resolve(init_api_, "InitAPI");
   lib_.resolve(close_api_, "CloseAPI");
@@ -59,10 +60,7 @@ void Session::close() noexcept {
   thread_.stop();
   if (!api_open_) return;
   std::lock_guard lock(api_mutex_);
-  TrajectoryPoint p{};
-  p.Position.Type = kCartesianVelocity;
-  p.Position.HandMode = kVelocityMode;
-  send_basic_trajectory_(p);  // zero velocity, whatever the thread sent last
+  send_zero();  // zero velocity, whatever the thread sent last
   stop_control_();
   close_api_();
   api_open_ = false;
@@ -95,6 +93,13 @@ std::string Session::error() const {
   return thread_.error();
 }
 
+int Session::send_zero() {
+  TrajectoryPoint p{};
+  p.Position.Type = kCartesianVelocity;
+  p.Position.HandMode = kVelocityMode;
+  return send_basic_trajectory_(p);
+}
+
 void Session::read_position() {
   CartesianPosition pos{};
   int rc = 0;
@@ -103,22 +108,46 @@ void Session::read_position() {
     rc = get_cartesian_position_(pos);
   }
   std::lock_guard lock(state_mutex_);
+  if (!error_.empty()) return;  // the first fault is the one reported
   if (rc != kNoErrorKinova) {
     error_ = "Kinova USB API: GetCartesianPosition failed with error code " + std::to_string(rc);
     return;
   }
+  const CartesianInfo& c = pos.Coordinates;
+  const float values[6] = {c.X, c.Y, c.Z, c.ThetaX, c.ThetaY, c.ThetaZ};
+  if (!std::all_of(std::begin(values), std::end(values),
+                   [](float x) { return std::isfinite(x); })) {
+    error_ = "Kinova USB API: GetCartesianPosition returned a pose that is not finite (" +
+             std::to_string(c.X) + ", " + std::to_string(c.Y) + ", " + std::to_string(c.Z) + ")";
+    return;
+  }
   position_ = pos;
+}
+
+void Session::check_pose_moves(const Twist& v) {
+  const CartesianInfo& c = position_.Coordinates;
+  const std::string frozen =
+      frozen_.update({c.X, c.Y, c.Z, c.ThetaX, c.ThetaY, c.ThetaZ}, v.linear_mps.norm());
+  if (!frozen.empty()) error_ = "Kinova USB API: " + frozen;
 }
 
 void Session::tick() {
   read_position();
   const Twist v = twist_.get();
   double finger_rate = 0.0;
+  bool faulted = false;
   {
     std::lock_guard lock(state_mutex_);
+    if (error_.empty()) check_pose_moves(v);
+    faulted = !error_.empty();
     if (finger_target_) {
       finger_rate = options_.finger_gain_per_s * (*finger_target_ - position_.Fingers.Finger1);
     }
+  }
+  if (faulted) {  // in the very tick that saw the fault, and every one after
+    std::lock_guard lock(api_mutex_);
+    send_zero();
+    return;
   }
   if (finger_rate == 0.0) finger_rate = finger_velocity_.get();
   finger_rate = std::clamp(finger_rate, -options_.finger_max_rate, options_.finger_max_rate);

@@ -2,7 +2,9 @@
 // plugins through its SharedResources (`acquire`): opened by the first that asks,
 // closed when the last lets go. A 100 Hz thread sends one
 // CARTESIAN_VELOCITY point per tick (the arm's twist while fresh, zero otherwise, plus
-// the fingers' velocity) and reads the tool pose and finger positions.
+// the fingers' velocity) and reads the tool pose and finger positions. Once the API
+// fails, or the pose read is not finite or frozen, every tick from that one on sends
+// zero, and error() says why.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -13,6 +15,7 @@
 #include <string>
 
 #include "dynamic_library.h"
+#include "frozen_reading.h"
 #include "ggtwin/shared_resources.h"
 #include "ggtwin/twist.h"
 #include "kinova_api.h"
@@ -26,6 +29,10 @@ struct SessionOptions {
   double command_timeout_s = 0.05;  // older twist commands count as stopped
   double finger_gain_per_s = 4.0;   // finger position loop: velocity = gain * error
   double finger_max_rate = 3000.0;  // finger units per second
+  // A pose reading that stays bit-for-bit the same this long while the arm is told to
+  // move faster than frozen_pose_min_mps is a frozen reading: the run ends.
+  double frozen_pose_timeout_s = 0.5;
+  double frozen_pose_min_mps = 0.005;
 };
 
 class Session {
@@ -55,6 +62,10 @@ class Session {
   explicit Session(const SessionOptions& options);
   void tick();
   void read_position();
+  // Sets error_ when the reading is frozen (frozen_reading.h) while the arm is told to
+  // move at `v`. Called with state_mutex_ held.
+  void check_pose_moves(const Twist& v);
+  int send_zero();  // with api_mutex_ held
   void close() noexcept;
 
   SessionOptions options_;
@@ -72,6 +83,7 @@ class Session {
   CartesianPosition position_{};
   std::string error_;
   hw::FreshCommand<Twist> twist_;
+  hw::FrozenReadingWatch frozen_;
   hw::FreshCommand<double> finger_velocity_;
   std::optional<double> finger_target_;
   bool api_open_ = false;

@@ -43,6 +43,24 @@ void PluginNode::start_spinning() {
   }
 }
 
+void MasterWatch::start() {
+  missed_ = 0;
+  thread_.start(2.0, [this] {
+    if (ros::master::check()) {
+      missed_ = 0;
+    } else {
+      ++missed_;
+    }
+  });
+}
+
+void MasterWatch::stop() { thread_.stop(); }
+
+std::string MasterWatch::lost() const {
+  if (missed_ < 2) return {};
+  return "the ROS master at " + ros::master::getURI() + " stopped answering";
+}
+
 std::string driver_topic(const std::string& robot, const std::string& suffix) {
   return "/" + robot + "_driver/" + suffix;
 }

@@ -7,8 +7,11 @@
 #include <ros/node_handle.h>
 #include <ros/spinner.h>
 
+#include <atomic>
 #include <memory>
 #include <string>
+
+#include "periodic_thread.h"
 
 namespace ggtwin::ros_bridge {
 
@@ -30,6 +33,21 @@ class PluginNode {
   ros::CallbackQueue queue_;
   std::unique_ptr<ros::NodeHandle> nh_;
   std::unique_ptr<ros::AsyncSpinner> spinner_;
+};
+
+// Asks the master twice a second whether it is still there. Topics already connected
+// go on flowing without it, but nothing can reconnect, so a plugin that moves the robot
+// stops once it is gone. Owned by a plugin, running while the plugin is active.
+class MasterWatch {
+ public:
+  void start();
+  void stop();
+  // Empty while the master answers; the reason once it has missed two checks in a row.
+  [[nodiscard]] std::string lost() const;
+
+ private:
+  hw::PeriodicThread thread_;
+  std::atomic<int> missed_{0};
 };
 
 // "/<robot>_driver/<suffix>" unless the topic is given.

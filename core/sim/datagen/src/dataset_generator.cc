@@ -1,19 +1,16 @@
 #include "ggtwin/sim/datagen/dataset_generator.h"
 
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
-#include <exception>
 #include <map>
-#include <mutex>
+#include <memory>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/dataset/ggtwin_format.h"
 #include "ggtwin/error.h"
 #include "ggtwin/gripper_geometry.h"
+#include "ggtwin/ordered_jobs.h"
 #include "ggtwin/sim/finger_shape.h"
 #include "ggtwin/sim/grasp_collision.h"
 #include "ggtwin/sim/object_manifest.h"
@@ -225,69 +222,33 @@ DatagenSummary generate_dataset(const DatagenOptions& options,
   }
   std::filesystem::create_directories(options.out_dir);
 
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::map<std::size_t, GeneratedImage> finished;
-  std::exception_ptr failure;
-  std::atomic<std::size_t> next{start};
-  std::atomic<bool> stop{false};
-  int running = 0;
-  const auto worker = [&] {
-    try {
-      ImageGenerator gen(io, robot);
-      for (std::size_t i = next++; i < end && !stop; i = next++) {
-        GeneratedImage img = gen.generate(options.seed, i);
-        std::lock_guard lock(mutex);
-        finished.emplace(i, std::move(img));
-        ready.notify_all();
-      }
-    } catch (...) {
-      std::lock_guard lock(mutex);
-      if (!failure) failure = std::current_exception();
-      stop = true;
-    }
-    std::lock_guard lock(mutex);
-    --running;
-    ready.notify_all();
-  };
   const int thread_count = static_cast<int>(
       std::min<std::size_t>(static_cast<std::size_t>(options.threads), end - start));
-  std::vector<std::thread> threads;
-  running = thread_count;
-  for (int t = 0; t < thread_count; ++t) threads.emplace_back(worker);
-
   const auto t0 = std::chrono::steady_clock::now();
-  std::exception_ptr write_failure;
-  try {
-    for (std::size_t i = start; i < end; ++i) {
-      GeneratedImage img;
-      {
-        std::unique_lock lock(mutex);
-        ready.wait(lock, [&] { return finished.count(i) > 0 || failure || running == 0; });
-        if (finished.count(i) == 0) break;  // a worker failed (or stopped) before image i
-        img = std::move(finished.at(i));
-        finished.erase(i);
-      }
-      dataset::write_ggtwin_image(options.out_dir, i, img.image);
-      totals.grasps += static_cast<std::size_t>(img.stats.grasps);
-      totals.positives += static_cast<std::size_t>(img.stats.positives);
-      totals.collisions += static_cast<std::size_t>(img.stats.collisions);
-      dataset::write_ggtwin_manifest(options.out_dir, i + 1 - begin,
-                                     manifest_meta(options.seed, settings, totals, shard));
-      p.done = i + 1 - begin;
-      p.grasps += static_cast<std::size_t>(img.stats.grasps);
-      p.positives += static_cast<std::size_t>(img.stats.positives);
-      p.collisions += static_cast<std::size_t>(img.stats.collisions);
-      p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (on_image) on_image(p);
-    }
-  } catch (...) {
-    write_failure = std::current_exception();
-  }
-  stop = true;
-  for (auto& t : threads) t.join();
-  if (write_failure) std::rethrow_exception(write_failure);
-  if (failure) std::rethrow_exception(failure);
+  // Images are written in index order, each followed by the manifest that counts it, so a
+  // run stopped at any point leaves a dataset of whole images only.
+  run_jobs_in_order<GeneratedImage>(
+      end - start, thread_count,
+      [&] {
+        return [&, gen = std::make_shared<ImageGenerator>(io, robot)](std::size_t job) {
+          return gen->generate(options.seed, start + job);
+        };
+      },
+      [&](std::size_t job, GeneratedImage&& img) {
+        const std::size_t i = start + job;
+        dataset::write_ggtwin_image(options.out_dir, i, img.image);
+        totals.grasps += static_cast<std::size_t>(img.stats.grasps);
+        totals.positives += static_cast<std::size_t>(img.stats.positives);
+        totals.collisions += static_cast<std::size_t>(img.stats.collisions);
+        dataset::write_ggtwin_manifest(options.out_dir, i + 1 - begin,
+                                       manifest_meta(options.seed, settings, totals, shard));
+        p.done = i + 1 - begin;
+        p.grasps += static_cast<std::size_t>(img.stats.grasps);
+        p.positives += static_cast<std::size_t>(img.stats.positives);
+        p.collisions += static_cast<std::size_t>(img.stats.collisions);
+        p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (on_image) on_image(p);
+      });
   return summary;
 }
 

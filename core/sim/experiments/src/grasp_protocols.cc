@@ -2,12 +2,10 @@
 // (paper Sec. VI): plan the jobs, run them in parallel (each on a rig of its own, so
 // an attempt's outcome depends only on its seeds), commit their records to
 // DIR/trials.jsonl in job order, resume what a killed run left, and summarise.
-#include <atomic>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <iostream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -15,6 +13,7 @@
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/error.h"
 #include "ggtwin/operator_console.h"
+#include "ggtwin/ordered_jobs.h"
 #include "ggtwin/progress_meter.h"
 #include "ggtwin/protocol.h"
 #include "ggtwin/rig.h"
@@ -239,11 +238,6 @@ class GraspProtocol final : public Protocol {
       jc.what_if_attempt = ctx.options.what_if_attempt;
       jc.stop_after_what_if = true;
     }
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::mutex mutex;  // results, commit position, tallies, first error
-    std::size_t committed = 0;
-    std::exception_ptr error;
     std::int64_t attempts_done = 0, successes_done = 0;
     for (const auto& [j, lines] : resumed)
       for (const auto& l : lines) {
@@ -259,51 +253,35 @@ class GraspProtocol final : public Protocol {
     ProgressMeter progress(std::cerr, "attempts", only ? 1 : static_cast<std::int64_t>(res.planned),
                            static_cast<std::int64_t>(resumed.size() + adopted));
     std::int64_t jobs_done = static_cast<std::int64_t>(resumed.size() + adopted);
-    // Commits finished jobs in job order, so the file is the same whatever the thread
-    // count. Called with `mutex` held.
-    const auto commit_ready = [&] {
-      while (committed < results.size() && results[committed]) {
-        if (log) {
-          std::vector<std::string> lines;
-          for (const auto& r : *results[committed]) lines.push_back(r.dump());
-          log->append_job(lines);
-        }
-        ++committed;
-      }
+    // Jobs taken from a baseline run are committed in their place, not run again.
+    struct JobOutcome {
+      std::vector<Json> records;
+      bool ran = false;
     };
-
-    auto worker = [&] {
-      while (!stop) {
-        const std::size_t i = next++;
-        if (i >= todo.size()) return;
-        if (results[i]) continue;  // taken from a baseline run before the workers started
-        std::vector<Json> recs;
-        try {
-          recs = run_grasp_job(jc, *todo[i]);
-        } catch (...) {
-          std::lock_guard lock(mutex);
-          if (!error) error = std::current_exception();
-          stop = true;
-          return;
-        }
-        std::lock_guard lock(mutex);
-        for (const auto& r : recs) {
-          ++attempts_done;
-          if (r.value("success", false)) ++successes_done;
-        }
-        results[i] = std::move(recs);
-        commit_ready();
-        ++jobs_done;
-        progress.update(jobs_done, "success " + std::to_string(successes_done) + "/" +
-                                       std::to_string(attempts_done));
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-    commit_ready();  // baseline records after the last job run
+    run_jobs_in_order<JobOutcome>(
+        todo.size(), threads,
+        [&] {
+          return [&](std::size_t i) {
+            if (results[i]) return JobOutcome{};
+            return JobOutcome{run_grasp_job(jc, *todo[i]), true};
+          };
+        },
+        [&](std::size_t i, JobOutcome&& o) {
+          if (o.ran) results[i] = std::move(o.records);
+          if (log) {
+            std::vector<std::string> lines;
+            for (const auto& r : *results[i]) lines.push_back(r.dump());
+            log->append_job(lines);
+          }
+          if (!o.ran) return;
+          for (const auto& r : *results[i]) {
+            ++attempts_done;
+            if (r.value("success", false)) ++successes_done;
+          }
+          ++jobs_done;
+          progress.update(jobs_done, "success " + std::to_string(successes_done) + "/" +
+                                         std::to_string(attempts_done));
+        });
     progress.finish("success " + std::to_string(successes_done) + "/" +
                     std::to_string(attempts_done));
 
