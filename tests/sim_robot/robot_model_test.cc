@@ -178,6 +178,16 @@ TEST(RobotModel, MalformedNumberIsRefusedNamingFileAndElement) {
   EXPECT_TRUE(std::regex_search(msg, std::regex(R"(\.urdf:\d+: )"))) << msg;
 }
 
+TEST(RobotModel, JointsThatDoNotFormATreeAreRefused) {
+  // link_6 above joint_6 makes link_6 its own grandparent.
+  const std::string loop =
+      load_error("loop", R"(<parent link="link_5"/>)", R"(<parent link="link_6"/>)");
+  EXPECT_NE(loop.find("the joints form a loop through link"), std::string::npos) << loop;
+  const std::string two =
+      load_error("two_parents", R"(<child link="link_3"/>)", R"(<child link="link_2"/>)");
+  EXPECT_NE(two.find("link 'link_2' is the child of two joints"), std::string::npos) << two;
+}
+
 TEST(RobotModel, BadMeshPathIsRefusedNamingFileAndLink) {
   const std::string msg =
       load_error("bad_mesh", R"(<geometry><box size="0.09 0.06 0.04"/></geometry>)",

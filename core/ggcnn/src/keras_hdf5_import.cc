@@ -86,6 +86,11 @@ class QuietHdf5 {
   void* data_ = nullptr;
 };
 
+// Bounds on what a config may ask for, so the size arithmetic below stays in int range:
+// GG-CNN's input is 300 px, its kernels at most 9 and its strides 3.
+constexpr int kMaxSizePx = 4096;
+constexpr int kMaxKernel = 64;
+
 struct KerasLayer {
   std::string name;
   std::string class_name;
@@ -205,8 +210,14 @@ class Importer {
     if (rank < 0 || rank > 8) fail("dataset " + path + " has an unsupported rank");
     dims.assign(static_cast<std::size_t>(rank), 0);
     H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+    // Checked before allocating: a file may claim any extent. GG-CNN's largest layer
+    // holds 41,472 weights, about a thousandth of this.
+    constexpr std::size_t kMaxElements = std::size_t{1} << 26;
     std::size_t n = 1;
-    for (hsize_t x : dims) n *= static_cast<std::size_t>(x);
+    for (hsize_t x : dims) {
+      if (x > kMaxElements || (n *= static_cast<std::size_t>(x)) > kMaxElements)
+        fail("dataset " + path + " claims more than " + std::to_string(kMaxElements) + " values");
+    }
     std::vector<float> data(n);
     if (n > 0 &&
         H5Dread(d.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0) {
@@ -254,6 +265,7 @@ class Importer {
       fail(where + ": " + key + " " + v.dump() + " is not a square integer pair");
     }
     if (x < 1) fail(where + ": " + key + " " + v.dump() + " is not positive");
+    if (x > kMaxKernel) fail(where + ": " + key + " " + v.dump() + " is implausibly large");
     return x;
   }
 
@@ -291,8 +303,10 @@ class Importer {
           shape[1] != shape[2] || shape[3] != 1) {
         fail("input shape " + shape.dump() + " is not [batch, n, n, 1]");
       }
+      if (shape[1].get<std::int64_t>() < 1 || shape[1].get<std::int64_t>() > kMaxSizePx)
+        fail("input shape " + shape.dump() + " is not between 1 and " + std::to_string(kMaxSizePx) +
+             " px");
       input_size_ = shape[1].get<int>();
-      if (input_size_ < 1) fail("input shape " + shape.dump() + " is not positive");
 
       const json& outputs = field(body, "output_layers", "model_config");
       if (!outputs.is_array() || outputs.size() != 4) {
@@ -455,6 +469,9 @@ class Importer {
           fail(where + ": bias " + bias_path + " has the wrong shape");
       } else {
         l.bias.assign(O, 0.0f);
+      }
+      if (out > kMaxSizePx) {
+        fail(where + ": output of " + std::to_string(out) + " px is larger than any depth crop");
       }
       size = out;
       channels = l.out_channels;

@@ -129,15 +129,31 @@ void validate_xml(const std::string& text, const std::string& label,
     if (nm == nullptr) fail_at(label, l, "link without a name");
     if (!links.insert(nm).second) fail_at(label, l, "duplicate link name");
   }
+  // The joints must form a tree: urdfdom leaks the links of a loop it refuses (they
+  // hold each other), so a loop never reaches it.
+  std::map<std::string, std::string> parent_of;
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr;
        j = j->NextSiblingElement("joint")) {
     if (j->Attribute("name") == nullptr) fail_at(label, j, "joint without a name");
-    for (const char* role : {"parent", "child"}) {
+    std::string ends[2];
+    for (int e = 0; e < 2; ++e) {
+      const char* role = e == 0 ? "parent" : "child";
       const TiXmlElement* r = j->FirstChildElement(role);
       const char* link = r != nullptr ? r->Attribute("link") : nullptr;
       if (link == nullptr) fail_at(label, j, std::string("no <") + role + " link=...>");
       if (links.count(link) == 0U)
         fail_at(label, r, std::string(role) + " link '" + link + "' is not defined");
+      ends[e] = link;
+    }
+    if (!parent_of.emplace(ends[1], ends[0]).second)
+      fail_at(label, j, "link '" + ends[1] + "' is the child of two joints");
+  }
+  for (const auto& [child, parent] : parent_of) {
+    std::string at = parent;
+    for (std::size_t steps = 0; parent_of.count(at) != 0U; ++steps) {
+      if (at == child || steps > parent_of.size())
+        throw InputError(label + ": the joints form a loop through link '" + child + "'");
+      at = parent_of.at(at);
     }
   }
   check_meshes(label, robot, base_dir);
