@@ -1,20 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# ggtwin_add_test_suite(NAME DIR [PATTERN GLOB] [EXCLUDE GLOB] LIBRARIES...): one
-# GoogleTest executable from DIR/GLOB (default *_test.cc), less what EXCLUDE matches.
+# ggtwin_add_test_suite(NAME DIR LIBRARIES... [PATTERNS GLOB...] [EXCLUDE GLOB...]):
+# one GoogleTest executable from DIR/GLOB (default *_test.cc), less what EXCLUDE matches.
 function(ggtwin_add_test_suite name dir)
-  cmake_parse_arguments(PARSE_ARGV 2 SUITE "" "PATTERN;EXCLUDE" "")
-  if(NOT SUITE_PATTERN)
-    set(SUITE_PATTERN "*_test.cc")
+  cmake_parse_arguments(PARSE_ARGV 2 SUITE "" "" "PATTERNS;EXCLUDE")
+  if(NOT SUITE_PATTERNS)
+    set(SUITE_PATTERNS "*_test.cc")
   endif()
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${SUITE_PATTERN}")
-  if(SUITE_EXCLUDE)
-    file(GLOB excluded CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${SUITE_EXCLUDE}")
+  set(sources)
+  foreach(pattern ${SUITE_PATTERNS})
+    file(GLOB found CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${pattern}")
+    list(APPEND sources ${found})
+  endforeach()
+  foreach(pattern ${SUITE_EXCLUDE})
+    file(GLOB excluded CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${pattern}")
     if(excluded)
       list(REMOVE_ITEM sources ${excluded})
     endif()
-  endif()
+  endforeach()
   if(NOT sources)
     return()
   endif()
@@ -30,17 +34,20 @@ function(ggtwin_add_test_suite name dir)
 endfunction()
 
 add_subdirectory(core)
-# ggtwin_core_tests: the core library alone (what the sanitizer builds run);
-# ggtwin_cli_tests (*_cli_test.cc): the ggtwin app with the real plugins.
-ggtwin_add_test_suite(ggtwin_core_tests core EXCLUDE "*_cli_test.cc" ggtwin::core)
-ggtwin_add_test_suite(ggtwin_cli_tests core PATTERN "*_cli_test.cc" ggtwin::core)
+# ggtwin_core_tests: the core library with the loader tests' own plugins (what the
+# sanitizer builds run); ggtwin_app_tests: the ggtwin app (*_cli_test.cc) and the real
+# plugins of the build tree (*_plugins_test.cc).
+ggtwin_add_test_suite(ggtwin_core_tests core ggtwin::core
+                      EXCLUDE "*_cli_test.cc" "*_plugins_test.cc")
+ggtwin_add_test_suite(ggtwin_app_tests core ggtwin::core
+                      PATTERNS "*_cli_test.cc" "*_plugins_test.cc")
 get_property(ggtwin_plugin_targets GLOBAL PROPERTY GGTWIN_PLUGIN_TARGETS)
-foreach(suite ggtwin_core_tests ggtwin_cli_tests)
+foreach(suite ggtwin_core_tests ggtwin_app_tests)
   target_compile_definitions(${suite} PRIVATE GGTWIN_TEST_PLUGIN_DIR="${GGTWIN_TEST_PLUGIN_DIR}")
   target_link_libraries(${suite} PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(${suite} ${GGTWIN_TEST_PLUGIN_TARGETS})
 endforeach()
-add_dependencies(ggtwin_cli_tests ggtwin ${ggtwin_plugin_targets})
+add_dependencies(ggtwin_app_tests ggtwin ${ggtwin_plugin_targets})
 
 # The layering (apps -> plugins -> sim -> core): no include runs back up.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

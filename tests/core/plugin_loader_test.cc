@@ -110,12 +110,5 @@ TEST(PluginRegistry, DiscoversGoodPluginsAndListsRefusedOnes) {
   EXPECT_GE(r.problems().size(), 3u);  // missing symbol, ABI, size
 }
 
-TEST(PluginRegistry, FindsEveryRoleInTheBuildTree) {
-  const PluginRegistry r = PluginRegistry::discover();
-  for (PluginKind k : kAllPluginKinds) {
-    EXPECT_FALSE(r.names_of_kind(k).empty()) << "no " << to_string(k) << " plugin found";
-  }
-}
-
 }  // namespace
 }  // namespace ggtwin

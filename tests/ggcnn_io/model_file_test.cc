@@ -57,8 +57,10 @@ void expect_same_layer(const ggcnn::Layer& a, const ggcnn::Layer& b) {
   EXPECT_EQ(a.relu, b.relu);
   ASSERT_EQ(a.weights.size(), b.weights.size());
   ASSERT_EQ(a.bias.size(), b.bias.size());
-  EXPECT_EQ(std::memcmp(a.weights.data(), b.weights.data(), a.weights.size() * 4), 0);
-  EXPECT_EQ(std::memcmp(a.bias.data(), b.bias.data(), a.bias.size() * 4), 0);
+  // Bit for bit (memcmp of nothing is not defined for the null data of an empty vector).
+  EXPECT_TRUE(a.weights.empty() ||
+              std::memcmp(a.weights.data(), b.weights.data(), a.weights.size() * 4) == 0);
+  EXPECT_TRUE(a.bias.empty() || std::memcmp(a.bias.data(), b.bias.data(), a.bias.size() * 4) == 0);
 }
 
 void expect_same_model(const ggcnn::NetworkModel& a, const ggcnn::NetworkModel& b) {

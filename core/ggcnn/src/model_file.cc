@@ -87,7 +87,7 @@ class Reader {
     const std::uint64_t n = u64();
     if (n > left() / sizeof(float)) corrupt(what + " count out of range");
     std::vector<float> v(static_cast<std::size_t>(n));
-    std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(float));
+    if (!v.empty()) std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(float));
     pos_ += v.size() * sizeof(float);
     return v;
   }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "ggcnn/model_error.h"
 
@@ -203,10 +204,34 @@ class Machine {
     }
     return integer(static_cast<std::int64_t>(u));
   }
+  // Pickle can make a container hold itself (through the memo); a state_dict never
+  // does, and shared_ptr values in a cycle would never be freed, so such an insertion is
+  // refused. The walk is bounded so that a crafted file cannot make it quadratic.
+  void refuse_cycle(const Value& container, const ValuePtr& item) {
+    std::vector<const Value*> todo{item.get()};
+    std::unordered_set<const Value*> seen;
+    while (!todo.empty()) {
+      const Value* v = todo.back();
+      todo.pop_back();
+      if (v == &container) fail("a container that holds itself is not a state_dict");
+      if (v->items.empty() && v->entries.empty()) continue;
+      if (!seen.insert(v).second) continue;
+      if (walk_budget_ < v->items.size() + 2 * v->entries.size())
+        fail("object graph too large to be a state_dict");
+      walk_budget_ -= v->items.size() + 2 * v->entries.size();
+      for (const auto& i : v->items) todo.push_back(i.get());
+      for (const auto& [k, x] : v->entries) {
+        todo.push_back(k.get());
+        todo.push_back(x.get());
+      }
+    }
+  }
+
   void set_items(Value& dict, const std::vector<ValuePtr>& kv) {
     if (dict.kind != Value::Kind::dict)
       fail(std::string("SETITEM(S) on a ") + kind_name(dict.kind));
     if (kv.size() % 2 != 0) fail("odd number of items for SETITEMS");
+    for (const auto& v : kv) refuse_cycle(dict, v);
     for (std::size_t i = 0; i < kv.size(); i += 2) {
       bool replaced = false;
       for (auto& [key, value] : dict.entries) {
@@ -221,6 +246,7 @@ class Machine {
   }
   void append_items(Value& list, std::vector<ValuePtr> items) {
     if (list.kind != Value::Kind::list) fail(std::string("APPEND(S) on a ") + kind_name(list.kind));
+    for (const auto& item : items) refuse_cycle(list, item);
     for (auto& item : items) list.items.push_back(std::move(item));
   }
   ValuePtr memo_get(std::uint64_t key) {
@@ -398,6 +424,7 @@ class Machine {
 
   std::span<const unsigned char> bytes_;
   std::size_t pos_;
+  std::size_t walk_budget_ = 10'000'000;  // container members visited by refuse_cycle
   std::size_t op_pos_ = 0;
   unsigned char op_ = 0;
   const Hooks& hooks_;

@@ -227,7 +227,7 @@ class Importer {
     out.resize(static_cast<std::size_t>(count));
     const unsigned char* src = bytes_.data() + pos;
     if (size == 4) {
-      std::memcpy(out.data(), src, out.size() * 4);
+      if (!out.empty()) std::memcpy(out.data(), src, out.size() * 4);
     } else {
       for (std::size_t i = 0; i < out.size(); ++i) {
         double d;
