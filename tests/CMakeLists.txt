@@ -85,6 +85,10 @@ endforeach()
 
 if(TARGET ggcnn_net)
   ggtwin_add_test_suite(ggcnn_tests ggcnn ggcnn_net)
+  # The detector plugin in-process (ggcnn_detector_plugin_test.cc), on analytic views.
+  target_include_directories(ggcnn_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
+  target_compile_definitions(ggcnn_tests PRIVATE GGTWIN_PLUGIN_OUTPUT_DIR="${GGTWIN_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(ggcnn_tests ggtwin_plugin_ggcnn)
   ggtwin_add_test_suite(ggcnn_io_tests ggcnn_io ggcnn_net)
   ggtwin_add_test_suite(ggcnn_detect_tests ggcnn_detect ggtwin::core ggtwin::sim
                         nlohmann_json::nlohmann_json)

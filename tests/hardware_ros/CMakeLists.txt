@@ -15,7 +15,7 @@ endforeach()
 
 add_executable(hardware_ros_tests ros_graph.cc ros_plugins_test.cc ros_cli_test.cc ros_depth_test.cc
                                   "${PROJECT_SOURCE_DIR}/plugins/ros_camera/ros_depth.cc")
-target_include_directories(hardware_ros_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/core"
+target_include_directories(hardware_ros_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests" "${PROJECT_SOURCE_DIR}/tests/core"
                                                       "${PROJECT_SOURCE_DIR}/tests/hardware_sdk"
                                                       "${PROJECT_SOURCE_DIR}/plugins/ros_camera")
 target_link_libraries(hardware_ros_tests PRIVATE GTest::gtest_main ggtwin_ros_common

@@ -26,7 +26,7 @@ foreach(suite hardware_sdk_tests hardware_sdk_run_tests)
   else()
     add_executable(${suite} ${run_tests})
   endif()
-  target_include_directories(${suite} PRIVATE "${PROJECT_SOURCE_DIR}/tests/core"
+  target_include_directories(${suite} PRIVATE "${PROJECT_SOURCE_DIR}/tests" "${PROJECT_SOURCE_DIR}/tests/core"
                                               "${PROJECT_SOURCE_DIR}/core/hw/kinova_usb")
   target_link_libraries(${suite} PRIVATE GTest::gtest_main ggtwin::core ${CMAKE_DL_LIBS}
                                          nlohmann_json::nlohmann_json)
