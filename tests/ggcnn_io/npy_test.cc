@@ -158,6 +158,25 @@ TEST(Npy, RefusesTruncatedDataAndHeader) {
   }
 }
 
+TEST(Npy, AHeaderClaimingATrillionElementsIsRefusedNotAllocated) {
+  ScratchDir dir;
+  // 10^12 float32 would be 4 TB; the file holds 4 bytes of data.
+  write_bytes(
+      dir / "huge.npy",
+      npy_bytes(1, "{'descr': '<f4', 'fortran_order': False, 'shape': (1000000, 1000000), }\n",
+                raw(std::vector<float>{1.0f})));
+  const std::string msg = message_of<NpyError>([&] { ggtwin::read_npy(dir / "huge.npy"); });
+  EXPECT_NE(msg.find("huge.npy"), std::string::npos) << msg;
+  // Counts that overflow 64 bits are refused as well.
+  write_bytes(dir / "overflow.npy",
+              npy_bytes(1,
+                        "{'descr': '<f4', 'fortran_order': False, 'shape': (4294967296, "
+                        "4294967296, 4294967296), }\n",
+                        raw(std::vector<float>{1.0f})));
+  const std::string msg2 = message_of<NpyError>([&] { ggtwin::read_npy(dir / "overflow.npy"); });
+  EXPECT_NE(msg2.find("overflow.npy"), std::string::npos) << msg2;
+}
+
 TEST(Npy, RefusesTrailingBytesAfterTheData) {
   ScratchDir dir;
   const float v[1] = {1};

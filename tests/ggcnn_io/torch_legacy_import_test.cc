@@ -171,7 +171,11 @@ class LegacyWriter {
       s += global("collections", "OrderedDict") + ")Rt";
       s += "R";
     }
-    if (!extra_global.empty()) s += str("x") + global("os", extra_global) + ")R";
+    if (!extra_global.empty()) {  // "name" is os.name; "module.name" names its module
+      const auto dot = extra_global.rfind('.');
+      const std::string module = dot == std::string::npos ? "os" : extra_global.substr(0, dot);
+      s += str("x") + global(module, extra_global.substr(dot + 1)) + ")R";
+    }
     s += "u.";
     s += "\x80\x02](";
     for (const Storage& st : storages) s += str(st.key);
@@ -249,6 +253,12 @@ TEST(TorchLegacyImport, UnknownPythonGlobalIsRefusedByName) {
   const std::string msg =
       message_of<ModelError>([&] { ggcnn::read_torch_legacy_state_dict(dir / "t.pt"); });
   EXPECT_NE(msg.find("unsupported Python global os.system"), std::string::npos) << msg;
+  for (const char* name : {"builtins.eval", "builtins.exec", "subprocess.Popen", "posix.system"}) {
+    write_bytes(dir / "t.pt", LegacyWriter::file({}, {}, name));
+    const std::string m =
+        message_of<ModelError>([&] { ggcnn::read_torch_legacy_state_dict(dir / "t.pt"); });
+    EXPECT_NE(m.find(std::string("unsupported Python global ") + name), std::string::npos) << m;
+  }
 }
 
 TEST(TorchLegacyImport, UnknownOpcodeIsRefusedWithItsOffset) {
