@@ -95,7 +95,15 @@ TEST_F(FailureAnalysis, ScriptedFailuresGetTheirClass) {
       {1, "angle_deg=90", "too_wide"},                  // across the bar's 90 mm length
       {0, "depth_mm=-60", "no_contact"},                // closing above the block
       {0, "friction=0.02x", "weak_grip"},               // friction 0.018 against 20 N
+      // Margin 1.04: enough for the bar's weight, not for the lift's start (0 to 15 cm/s
+      // in about 20 ms); it slides 10 mm in the closed fingers, then out of them.
+      {1, "friction=0.017x", "slip_in_lift"},
   };
+  // No single change scripts dropped, one_finger, pushed_or_tipped or solver_artefact
+  // here: a weakened grip slides over 10 mm along the pads before it lets go (slip
+  // first); the fingers close independently, so the first to touch pushes the block
+  // onto the other; the descent stops and the close starts at the first touch, so
+  // nothing moves the block before closing; and force=Kx stops at the 40 N rating.
   for (const Case& c : cases) {
     const Json w = replay(c.job, c.what_if);
     EXPECT_EQ(w["success"], false) << c.what_if << ": " << w;
