@@ -6,6 +6,14 @@ target_include_directories(ggtwin SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(ggtwin PRIVATE ggtwin::core ggtwin::sim CLI11::CLI11 nlohmann_json::nlohmann_json
                              opencv_core opencv_imgcodecs opencv_imgproc)
 ggtwin_target_warnings(ggtwin)
+# The 3-D replay page (apps/replay/viewer.html), embedded so that `ggtwin report` needs
+# no installed data file of its own.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/replay/viewer.html" GGTWIN_REPLAY_VIEWER_HTML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                                       "${CMAKE_CURRENT_SOURCE_DIR}/replay/viewer.html")
+configure_file(replay/viewer_html.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/replay_viewer_html.h"
+               @ONLY)
+target_include_directories(ggtwin PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 # `ggtwin eval` runs the detector's pipeline (ggcnn_net); `ggtwin train` needs libtorch.
 target_link_libraries(ggtwin PRIVATE ggcnn_net)
 if(TARGET ggcnn_train)

@@ -12,6 +12,7 @@ packages=(
   libdnnl-dev libhdf5-dev libtorch-dev libboost-dev
   libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libstd-msgs-dev python3-rosmaster
   slurmctld slurmd slurm-client munge
+  chromium libjs-three  # the report's 3-D replay (three.js) and its headless-browser test
 )
 
 missing=()

@@ -1,7 +1,8 @@
 // `ggtwin report DIR`: an HTML page of a grasp experiment's results (DIR/trials.jsonl):
 // the Table II-style table, a Fig. 8-style plot of success against the kinematic
 // error sigma (open vs closed loop, 95 % intervals) as SVG, the failure outcomes, and
-// each failed attempt's depth frame with the chosen grasp drawn. For a suite's folder
+// each failed attempt's depth frame with the chosen grasp drawn and a link to its 3-D
+// replay where its evidence was kept (replay_export.h). For a suite's folder
 // (DIR/suite.json): a page per member and one page over them (suite_report.h).
 #include <algorithm>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "ggtwin/sim/grasp_summary.h"
 #include "grasp_overlay.h"
 #include "html_text.h"
+#include "replay_export.h"
 #include "suite_report.h"
 #include "trial_records.h"
 
@@ -189,9 +191,22 @@ int run_report(const std::filesystem::path& dir) {
     h << "</table>\n";
   }
   h << "<h2>Failed attempts</h2>\n";
-  int shown = 0;
+  ReplayExport replays(dir / "report");
+  if (!replays.available())
+    h << "<p>No 3-D replays: " << html_escape(replays.why_not()) << ".</p>\n";
+  int shown = 0, replayed = 0;
+  std::string held_replays;  // attempts that succeeded but kept their evidence (--record all)
   for (const Json& t : trials) {
-    if (t.value("success", true)) continue;
+    if (t.value("success", true)) {
+      const std::string link =
+          replays.write(t, read_evidence(dir, t),
+                        attempt_key(t) + " " + t.value("object", "") + " (held)", "", -1.0, "");
+      if (!link.empty()) {
+        held_replays += " <a href='" + link + "'>" + html_escape(attempt_key(t)) + "</a>";
+        ++replayed;
+      }
+      continue;
+    }
     std::string caption = t.value("object", "") + " " + t.value("controller", "") +
                           " s=" + std::to_string(t.value("sigma", 0.0)).substr(0, 4) + " #" +
                           std::to_string(t.value("attempt", 0));
@@ -199,19 +214,29 @@ int run_report(const std::filesystem::path& dir) {
     if (t.contains("hints"))
       for (const auto& x : t["hints"]) hints += (hints.empty() ? "" : "; ") + x.get<std::string>();
     h << "<div class=fail>";
+    std::string frame;
     if (const auto d = read_decision_frame(dir, t)) {
       const auto g = decision_grasp_px(t);
       const std::string png = attempt_key(t) + ".png";
       write_depth_with_grasp(img_dir / png, *d, g ? &*g : nullptr, caption);
       h << "<img src='report/" << png << "'><br>";
+      frame = "../" + png;
     }
     h << "<b>" << html_escape(caption) << "</b><br>" << html_escape(t.value("outcome", ""));
     // The root cause by the analysis' rules, linked to its evidence where the page is there.
     const nlohmann::json ev = read_evidence(dir, t);
     const FailureVerdict v = classify_failure(t, ev.is_null() ? nullptr : &ev);
+    std::string cause;
     for (const FailureClass& c : failure_classes())
-      if (c.id == v.cls)
+      if (c.id == v.cls) {
         h << "<br>cause: <b>" << html_escape(c.label) << "</b>: " << html_escape(v.detail);
+        cause = c.label + ": " + v.detail;
+      }
+    if (const std::string link = replays.write(t, ev, caption, cause, v.t_s, frame);
+        !link.empty()) {
+      h << " (<a href='" << link << "'>3-D replay</a>)";
+      ++replayed;
+    }
     if (std::filesystem::exists(dir / "analysis.html"))
       h << " (<a href='analysis.html#" << attempt_key(t) << "'>evidence</a>)";
     if (!hints.empty()) h << "<br><i>" << html_escape(hints) << "</i>";
@@ -219,10 +244,12 @@ int run_report(const std::filesystem::path& dir) {
     ++shown;
   }
   if (shown == 0) h << "<p>None.</p>\n";
+  if (!held_replays.empty())
+    h << "<h2>Replays of held attempts</h2>\n<p>" << held_replays << "</p>\n";
   h << "</body></html>\n";
   write_text_atomically(dir / "report.html", h.str());
   std::cout << "wrote " << (dir / "report.html").string() << " (" << trials.size() << " attempts, "
-            << shown << " failures shown)\n";
+            << shown << " failures shown, " << replayed << " 3-D replays)\n";
   return 0;
 }
 

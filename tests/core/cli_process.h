@@ -1,4 +1,5 @@
-// Runs the ggtwin executable as a child process and captures what it printed.
+// Runs the ggtwin executable (or any command) as a child process and captures what it
+// printed.
 #pragma once
 
 #include <sys/wait.h>
@@ -16,8 +17,9 @@ struct ProcessResult {
   std::string output;  // stdout and stderr together
 };
 
-inline ProcessResult run_ggtwin(const std::string& args) {
-  const std::string cmd = ggtwin_exe().string() + " " + args + " 2>&1";
+// Runs a shell command line, stdout and stderr together.
+inline ProcessResult run_command(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   ProcessResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -28,6 +30,10 @@ inline ProcessResult run_ggtwin(const std::string& args) {
   // A signal (segfault, abort) leaves exit_code at -1 so tests see it as a crash.
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline ProcessResult run_ggtwin(const std::string& args) {
+  return run_command(ggtwin_exe().string() + " " + args);
 }
 
 }  // namespace ggtwin::test

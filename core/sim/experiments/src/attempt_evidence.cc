@@ -145,7 +145,7 @@ Json to_json(const GraspSite& s) {
 
 AttemptEvidence::AttemptEvidence(const PhysicsWorld& world, const FingerBodies& fingers,
                                  double t0_s)
-    : fingers_(fingers), t0_s_(t0_s) {
+    : fingers_(fingers), t0_s_(t0_s), replay_(world, fingers) {
   objects_ = Json::array();
   for (const SimObject& o : world.objects()) {
     start_poses_[o.id] = o.T_base_object;
@@ -338,9 +338,10 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
 }
 
 Json AttemptEvidence::to_json() const {
-  return {{"cycles", cycles_}, {"finger_friction", finger_friction_},
-          {"solver", solver_}, {"objects", objects_},
-          {"stages", stages_}, {"series", columns_}};
+  return {{"cycles", cycles_},          {"finger_friction", finger_friction_},
+          {"solver", solver_},          {"objects", objects_},
+          {"stages", stages_},          {"series", columns_},
+          {"replay", replay_.to_json()}};
 }
 
 }  // namespace ggtwin::sim

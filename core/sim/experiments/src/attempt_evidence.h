@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "attempt_replay.h"
 #include "ggtwin/controller.h"
 #include "ggtwin/gripper.h"
 #include "ggtwin/sim/physics_world.h"
@@ -46,6 +47,8 @@ class AttemptEvidence {
   void sample(const PhysicsWorld& world, const Eigen::Isometry3d& T_base_tool,
               const GripperState& gripper, const ControlCommand& command,
               const std::optional<WorldGrasp>& target);
+  // The scene for the 3-D replay, after each sample() (attempt_replay.h).
+  void sample_scene(const Eigen::Isometry3d& T_base_camera) { replay_.sample(T_base_camera); }
   // The lift has begun: slip is measured in the left finger's frame from here.
   void start_lift(const PhysicsWorld& world);
   [[nodiscard]] nlohmann::json to_json() const;
@@ -63,6 +66,7 @@ class AttemptEvidence {
   std::vector<nlohmann::json> stages_;
   AttemptStage last_stage_ = AttemptStage::done;
   int cycles_ = 0;
+  AttemptReplay replay_;
 };
 
 }  // namespace ggtwin::sim

@@ -251,8 +251,10 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     min_tool_z = std::min(min_tool_z, rig.arm().T_base_tool().translation().z());
     watch.observe(r);
     const std::optional<WorldGrasp>& target = watch.target;
-    if (evidence)
+    if (evidence) {
       evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command, target);
+      evidence->sample_scene(rig.arm().T_base_camera());
+    }
     // The target is final once the controller stops looking: check its approach then,
     // before the gripper has touched anything.
     if (!fcl_checked && target && !r.command.wants_frames && r.command.gave_up_reason.empty()) {
@@ -321,9 +323,11 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     while (world.clock().now_s() < t_hold) {
       const CycleReport r = loop.cycle();
       watch_grip();
-      if (evidence)
+      if (evidence) {
         evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command,
                          watch.target);
+        evidence->sample_scene(rig.arm().T_base_camera());
+      }
     }
   }
   AttemptState out;
