@@ -188,6 +188,23 @@ TEST(RobotModel, JointsThatDoNotFormATreeAreRefused) {
   EXPECT_NE(two.find("link 'link_2' is the child of two joints"), std::string::npos) << two;
 }
 
+TEST(RobotModel, TextThatIsNotUtf8IsRefusedBeforeTheXmlParserSeesIt) {
+  // A multi-byte lead at the very end made TinyXML read past the text.
+  for (const std::string& tail : {std::string("\xe5"), std::string("\xff"), std::string("a\0b", 3),
+                                  std::string("\xed\xa0\x80")}) {
+    try {
+      (void)RobotModel::from_urdf_string("<robot name='r'><link name='a'/></robot>" + tail,
+                                         "bad.urdf");
+      ADD_FAILURE() << "accepted";
+    } catch (const ggtwin::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not UTF-8 text"), std::string::npos) << e.what();
+    }
+  }
+  // Well-formed multi-byte text is fine.
+  EXPECT_NO_THROW((void)RobotModel::from_urdf_string(
+      "<robot name='r\xc3\xa9'><link name='\xe2\x82\xac'/></robot>", "ok.urdf"));
+}
+
 TEST(RobotModel, BadMeshPathIsRefusedNamingFileAndLink) {
   const std::string msg =
       load_error("bad_mesh", R"(<geometry><box size="0.09 0.06 0.04"/></geometry>)",

@@ -110,8 +110,48 @@ void check_meshes(const std::string& label, const TiXmlElement* e,
 }
 
 // Checks what urdfdom would refuse without saying where: numbers, link references, meshes.
+// The offset of the first byte that does not belong to a well-formed UTF-8 sequence
+// (RFC 3629: no overlong forms, surrogates or code points past U+10FFFF), or of a NUL;
+// npos when there is none. TinyXML steps over a multi-byte sequence by its lead byte
+// alone, so a lead byte at the end of the text made it read past the buffer.
+std::size_t first_bad_utf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = s[i];
+    if (c == 0) return i;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    if (n - i < len || s[i + 1] < lo || s[i + 1] > hi) return i;
+    for (std::size_t k = 2; k < len; ++k)
+      if (s[i + k] < 0x80 || s[i + k] > 0xBF) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
 void validate_xml(const std::string& text, const std::string& label,
                   const std::filesystem::path& base_dir) {
+  if (const std::size_t bad = first_bad_utf8(text); bad != std::string::npos) {
+    throw InputError(label + ": not UTF-8 text (byte " + std::to_string(bad) + ")");
+  }
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error()) {
