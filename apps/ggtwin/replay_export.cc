@@ -45,7 +45,8 @@ std::string ReplayExport::write(const Json& record, const Json& evidence,
                {"bodies", replay["bodies"]},
                {"meshes", replay["meshes"]},
                {"poses", replay["poses"]},
-               {"camera", replay["camera"]}};
+               {"camera", replay["camera"]},
+               {"frames", replay.value("frames", Json::array())}};
   // Only the series the viewer draws.
   for (const char* k : {"t_s", "width_m", "left_force_n", "right_force_n", "left_contact_xyz_m",
                         "right_contact_xyz_m", "target"})

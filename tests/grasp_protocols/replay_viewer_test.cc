@@ -85,6 +85,10 @@ TEST(ReplayViewer, ShowsTheAttemptWhereTheLogSaysInARealHeadlessChromium) {
     // The block's place by the evidence's own column, not the replay's poses.
     EXPECT_LE(distance(probe["object"], ev["series"]["focus_xyz_m"][i]), 0.001) << t_s;
     EXPECT_GE(probe["colours"].get<int>(), 8) << "the 3-D view looks blank";
+    // The open loop looks once, at the start: that frame is shown from then on.
+    EXPECT_EQ(probe["frames"].get<std::size_t>(), replay["frames"].size());
+    EXPECT_GE(probe["frames"].get<int>(), 1);
+    EXPECT_EQ(probe["frame"], probe["frames"].get<int>() - 1) << t_s;
   }
   const auto png = run / "report" / "replay.png";
   const auto shot = run_command("chromium" + std::string(kChromiumFlags) +

@@ -49,6 +49,11 @@ class AttemptEvidence {
               const std::optional<WorldGrasp>& target);
   // The scene for the 3-D replay, after each sample() (attempt_replay.h).
   void sample_scene(const Eigen::Isometry3d& T_base_camera) { replay_.sample(T_base_camera); }
+  // A depth frame the detector was given, for the replay.
+  void sample_frame(const PhysicsWorld& world, const DepthFrame& frame,
+                    const Detection* detection) {
+    replay_.frame(world.clock().now_s() - t0_s_, frame, detection);
+  }
   // The lift has begun: slip is measured in the left finger's frame from here.
   void start_lift(const PhysicsWorld& world);
   [[nodiscard]] nlohmann::json to_json() const;

@@ -254,6 +254,8 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
     if (evidence) {
       evidence->sample(world, rig.arm().T_base_tool(), rig.gripper().state(), r.command, target);
       evidence->sample_scene(rig.arm().T_base_camera());
+      if (r.new_frame && r.frame)
+        evidence->sample_frame(world, *r.frame, r.detection ? &*r.detection : nullptr);
     }
     // The target is final once the controller stops looking: check its approach then,
     // before the gripper has touched anything.
