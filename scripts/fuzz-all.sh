@@ -30,6 +30,7 @@ for p in "${parsers[@]}"; do
     -artifact_prefix="$findings/" -print_final_stats=1 -close_fd_mask=3 >"$log" 2>&1 || true
   took=$(( $(date +%s) - start ))
   runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo "?")
+  # Crashes, leaks, out-of-memory and timeouts; a "slow unit" is only a note.
   printf '%-16s %12s %8s %8s %s\n' "$p" "$runs" "$took" "$(ls "$work" | wc -l)" \
-    "$(ls "$findings" | wc -l)"
+    "$(ls "$findings" | grep -cE '^(crash|leak|oom|timeout)-' || true)"
 done
