@@ -13,6 +13,7 @@
 #include "kinova_msgs.h"
 #include "ros_graph.h"
 #include "ros_test_env.h"
+#include "support/arm_until_stopped.h"
 #include "test_paths.h"
 
 namespace ggtwin {
@@ -164,23 +165,6 @@ TEST(RosArm, StreamsAt100HzWithAWatchdogAndStopsWhenTheDriverGoes) {
   EXPECT_NE(reason.find("commanded to zero"), std::string::npos);
 }
 
-// Commands the arm forward until reading its pose fails; the failure's message.
-std::string move_until_stopped(Arm& a) {
-  std::string reason;
-  eventually(
-      [&] {
-        try {
-          a.command_twist(forward(0.05));
-          (void)a.T_base_tool();
-        } catch (const std::runtime_error& e) {
-          reason = e.what();
-        }
-        return !reason.empty();
-      },
-      60.0);
-  return reason;
-}
-
 // The driver's pose goes bad 5 s after it starts: the arm stops and the run ends with
 // the reason; what the driver is sent from then on is zero.
 void expect_pose_fault_stops_the_arm(const std::string& fault, const std::string& reason_part) {
@@ -190,7 +174,7 @@ void expect_pose_fault_stops_the_arm(const std::string& fault, const std::string
   PluginUnderTest arm("ros_arm", PluginKind::arm);
   arm.configure("armed: true\nstartup_timeout_s: 60\npose_timeout_s: 0.5\n");
   arm.managed->activate();
-  const std::string reason = move_until_stopped(arm.as<Arm>());
+  const std::string reason = test::move_arm_until_it_stops(arm.as<Arm>(), 0.05, 60.0);
   EXPECT_NE(reason.find(reason_part), std::string::npos) << reason;
   EXPECT_NE(reason.find("commanded to zero"), std::string::npos) << reason;
   const double stopped_at_s = test::wall_now_s();

@@ -12,6 +12,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/gripper.h"
 #include "hw_test_util.h"
+#include "support/arm_until_stopped.h"
 
 namespace ggtwin {
 namespace {
@@ -187,36 +188,12 @@ TEST(KinovaArm, ADeviceErrorStopsTheArmAndEndsTheRunWithTheCode) {
   PluginUnderTest arm("kinova_arm", PluginKind::arm);
   arm.configure(arm_config(true));
   arm.managed->activate();
-  auto& a = arm.as<Arm>();
-  std::string reason;
-  eventually([&] {
-    try {
-      a.command_twist(forward(0.1));
-    } catch (const std::runtime_error& e) {
-      reason = e.what();
-    }
-    return !reason.empty();
-  });
+  const std::string reason = test::move_arm_until_it_stops(arm.as<Arm>(), 0.1, 10.0);
   EXPECT_NE(reason.find("SendBasicTrajectory failed with error code 1015"), std::string::npos)
       << reason;
   EXPECT_NE(reason.find("arm stopped"), std::string::npos);
   arm.managed.reset();
   EXPECT_EQ(fake.stats().initialized, 0);
-}
-
-// Commands the arm forward until a call fails, and returns the failure's message.
-std::string move_until_stopped(Arm& a) {
-  std::string reason;
-  eventually([&] {
-    try {
-      a.command_twist(forward(0.05));
-      (void)a.T_base_tool();
-    } catch (const std::runtime_error& e) {
-      reason = e.what();
-    }
-    return !reason.empty();
-  });
-  return reason;
 }
 
 TEST(KinovaArm, ANonFinitePoseStopsTheArmInTheSameCycleAndEndsTheRunWithTheReason) {
@@ -225,7 +202,7 @@ TEST(KinovaArm, ANonFinitePoseStopsTheArmInTheSameCycleAndEndsTheRunWithTheReaso
   PluginUnderTest arm("kinova_arm", PluginKind::arm);
   arm.configure(arm_config(true));
   arm.managed->activate();
-  const std::string reason = move_until_stopped(arm.as<Arm>());
+  const std::string reason = test::move_arm_until_it_stops(arm.as<Arm>(), 0.05, 10.0);
   EXPECT_NE(reason.find("pose that is not finite"), std::string::npos) << reason;
   EXPECT_NE(reason.find("arm stopped"), std::string::npos) << reason;
   const FakeKinovaStats s = fake.stats();
@@ -243,7 +220,7 @@ TEST(KinovaArm, AFrozenPoseReadingStopsTheArmOnceItIsSeenAndEndsTheRun) {
   arm.configure(arm_config(true));
   arm.managed->activate();
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string reason = move_until_stopped(arm.as<Arm>());
+  const std::string reason = test::move_arm_until_it_stops(arm.as<Arm>(), 0.05, 10.0);
   EXPECT_NE(reason.find("frozen reading"), std::string::npos) << reason;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
   // Moving points are sent only until the 0.5 s of unchanged readings are up (about 50
