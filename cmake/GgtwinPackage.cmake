@@ -1,6 +1,11 @@
 # Installs the CMake package so out-of-tree plugins can find_package(ggtwin) and use
 # ggtwin_add_plugin() exactly as in-tree ones do.
 include(CMakePackageConfigHelpers)
+if(TARGET ggtwin_hw_standin)
+  set(GGTWIN_HAS_HW_STANDIN ON)
+else()
+  set(GGTWIN_HAS_HW_STANDIN OFF)
+endif()
 set(GGTWIN_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/ggtwin")
 install(EXPORT ggtwinTargets NAMESPACE ggtwin:: DESTINATION "${GGTWIN_CMAKE_DIR}")
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/ggtwinConfig.cmake.in"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "dynamic_library.h"
+#include "ggtwin/hw/dynamic_library.h"
 #include "rs2_api.h"
 
 namespace ggtwin::realsense {

@@ -21,7 +21,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/gripper.h"
 #include "ggtwin/gripper_spec.h"
-#include "periodic_thread.h"
+#include "ggtwin/hw/periodic_thread.h"
 #include "robotiq_registers.h"
 
 namespace {

@@ -16,13 +16,13 @@
 #include <optional>
 #include <stdexcept>
 
-#include "frozen_reading.h"
 #include "ggtwin/arm.h"
 #include "ggtwin/error.h"
+#include "ggtwin/hw/frozen_reading.h"
+#include "ggtwin/hw/periodic_thread.h"
 #include "ggtwin/transforms.h"
 #include "ggtwin/wrist_camera_mount.h"
 #include "kinova_msgs.h"
-#include "periodic_thread.h"
 #include "ros_node.h"
 
 namespace {

@@ -12,8 +12,8 @@
 
 #include "ggtwin/error.h"
 #include "ggtwin/gripper.h"
+#include "ggtwin/hw/periodic_thread.h"
 #include "kinova_msgs.h"
-#include "periodic_thread.h"
 #include "ros_node.h"
 
 namespace {

@@ -1,16 +1,8 @@
 #include "robotiq_standin.h"
 
-#include <fcntl.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <stdexcept>
 
 namespace ggtwin::test {
 namespace {
@@ -26,114 +18,61 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-[[noreturn]] void fail(const std::string& what) {
-  throw std::runtime_error("robotiq stand-in: " + what + ": " + std::strerror(errno));
-}
-
 }  // namespace
 
 int RobotiqStandInState::reported_position() const {
   return static_cast<int>(std::clamp(std::lround(position), 0L, 255L));
 }
 
-RobotiqStandIn::RobotiqStandIn(RobotiqStandInOptions options) : options_(options) {
-  master_fd_ = posix_openpt(O_RDWR | O_NOCTTY);
-  if (master_fd_ < 0) fail("posix_openpt");
-  char name[128];
-  if (grantpt(master_fd_) != 0 || unlockpt(master_fd_) != 0 ||
-      ptsname_r(master_fd_, name, sizeof name) != 0) {
-    ::close(master_fd_);
-    fail("grantpt/unlockpt/ptsname");
-  }
-  device_ = name;
-  // Raw from the start, so that nothing is echoed or translated before a client sets
-  // the line up (libmodbus makes it raw again on connect).
-  slave_fd_ = ::open(name, O_RDWR | O_NOCTTY);
-  termios tio{};
-  if (slave_fd_ < 0 || tcgetattr(slave_fd_, &tio) != 0) fail("opening " + device_);
-  cfmakeraw(&tio);
-  tcsetattr(slave_fd_, TCSANOW, &tio);
-
-  // libmodbus's RTU server on the master side: no connect (that would open the path and
-  // set termios), the master fd is its "socket".
-  ctx_ = modbus_new_rtu(name, 115200, 'N', 8, 1);
-  if (ctx_ == nullptr) fail("modbus_new_rtu");
-  modbus_set_slave(ctx_, options_.slave_id);
-  modbus_set_socket(ctx_, master_fd_);
-  modbus_set_indication_timeout(ctx_, 0, 10000);  // wake every 10 ms to step and to stop
-  // Holding registers from 0x03E8 through the status block, so that function 03 reads
-  // the status as function 04 does (the status is copied into both before each reply).
-  map_ = modbus_mapping_new_start_address(0, 0, 0, 0, kRequestAddress,
-                                          kStatusAddress + kBlock - kRequestAddress, kStatusAddress,
-                                          kBlock);
-  if (map_ == nullptr) fail("modbus_mapping_new_start_address");
+// Holding registers from 0x03E8 through the status block, so that function 03 reads
+// the status as function 04 does (the status is copied into both before each reply).
+RobotiqStandIn::RobotiqStandIn(RobotiqStandInOptions options)
+    : hw::ModbusRtuStandIn({.slave_id = options.slave_id,
+                            .holding_start = kRequestAddress,
+                            .holding_count = kStatusAddress + kBlock - kRequestAddress,
+                            .input_start = kStatusAddress,
+                            .input_count = kBlock}),
+      options_(options) {
   state_.position = options_.initial_position;
   last_step_s_ = now_s();
   publish_status();
-  thread_ = std::thread([this] { serve(); });
+  start();
 }
 
-RobotiqStandIn::~RobotiqStandIn() {
-  stop_ = true;
-  if (thread_.joinable()) thread_.join();
-  modbus_mapping_free(map_);
-  modbus_free(ctx_);  // does not close the master fd: it never opened anything
-  ::close(slave_fd_);
-  ::close(master_fd_);
-}
+RobotiqStandIn::~RobotiqStandIn() { stop(); }
 
-void RobotiqStandIn::drop_replies(int n) {
-  std::lock_guard lock(mutex_);
-  drop_ += n;
-}
-void RobotiqStandIn::set_silent(bool silent) {
-  std::lock_guard lock(mutex_);
-  silent_ = silent;
-}
 void RobotiqStandIn::set_fault(std::uint8_t code) {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(mutex());
   injected_fault_ = code;
 }
 void RobotiqStandIn::set_object_at(std::optional<double> position) {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(mutex());
   object_at_ = position;
 }
 
 RobotiqStandInState RobotiqStandIn::state() const {
-  std::lock_guard lock(mutex_);
-  return state_;
+  RobotiqStandInState s;
+  {
+    std::lock_guard lock(mutex());
+    s = state_;
+  }
+  s.dropped = dropped();
+  return s;
 }
 
 std::vector<std::vector<std::uint8_t>> RobotiqStandIn::write_frames() const {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(mutex());
   return write_frames_;
 }
 
-void RobotiqStandIn::serve() {
-  std::uint8_t req[MODBUS_RTU_MAX_ADU_LENGTH];
-  while (!stop_) {
-    // -1: nothing within the indication timeout, or a frame with a bad CRC (dropped by
-    // libmodbus); 0: a request for another unit id.
-    const int n = modbus_receive(ctx_, req);
-    if (n < 0 && errno != ETIMEDOUT) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    std::lock_guard lock(mutex_);
-    step();
-    if (n > 0) answer(req, n);
-  }
+void RobotiqStandIn::before_reply(const std::uint8_t* req, int length) {
+  if (req[1] == 0x10) write_frames_.emplace_back(req, req + length);
+  publish_status();
 }
 
-void RobotiqStandIn::answer(const std::uint8_t* req, int length) {
-  if (silent_) return;
-  if (drop_ > 0) {
-    --drop_;
-    ++state_.dropped;
-    return;
-  }
+void RobotiqStandIn::after_reply(const std::uint8_t* req, int /*length*/) {
   const std::uint8_t function = req[1];
   const int address = (req[2] << 8) | req[3];
-  if (function == 0x10) write_frames_.emplace_back(req, req + length);
-  publish_status();
-  if (modbus_reply(ctx_, req, length, map_) < 0) return;
   if (function == 0x10 && address == kRequestAddress) {
     ++state_.writes;
     take_request();
@@ -143,7 +82,7 @@ void RobotiqStandIn::answer(const std::uint8_t* req, int length) {
 }
 
 void RobotiqStandIn::take_request() {
-  const std::uint16_t* r = map_->tab_registers;  // index 0 is 0x03E8
+  const std::uint16_t* r = map().tab_registers;  // index 0 is 0x03E8
   state_.action = static_cast<std::uint8_t>(r[0] >> 8);
   state_.position_request = static_cast<std::uint8_t>(r[1] & 0xFF);
   state_.speed = static_cast<std::uint8_t>(r[2] >> 8);
@@ -205,8 +144,8 @@ void RobotiqStandIn::publish_status() {
       static_cast<std::uint16_t>((state_.fault << 8) | state_.position_request),
       static_cast<std::uint16_t>((position << 8) | current)};
   for (int i = 0; i < kBlock; ++i) {
-    map_->tab_input_registers[i] = regs[i];
-    map_->tab_registers[kStatusAddress - kRequestAddress + i] = regs[i];
+    map().tab_input_registers[i] = regs[i];
+    map().tab_registers[kStatusAddress - kRequestAddress + i] = regs[i];
   }
 }
 

@@ -1,6 +1,6 @@
-// A stand-in Robotiq 2F-85 on a pseudo-terminal: it serves the gripper's published
-// register map (request block at 0x03E8, function 16; status block at 0x07D0, functions
-// 04 and 03) as Modbus RTU through libmodbus's server side, so a client opens
+// A stand-in Robotiq 2F-85 on a pseudo-terminal (ggtwin::hw::ModbusRtuStandIn): it
+// serves the gripper's published register map (request block at 0x03E8, function 16;
+// status block at 0x07D0, functions 04 and 03) as Modbus RTU, so a client opens
 // device() as it would /dev/ttyUSB0. Behind it, a simple gripper: activation takes
 // activation_s (gSTA 0 -> 1 -> 3), the fingers move toward rPR at the speed rSP asks for
 // and stop on an object placed at a position count. The register bits are decoded here
@@ -8,16 +8,13 @@
 // in one does not hide in the other. Faults on cue: lost replies, a gFLT code, silence.
 #pragma once
 
-#include <modbus.h>
-
-#include <atomic>
 #include <cstdint>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
+
+#include "ggtwin/hw/modbus_rtu_standin.h"
 
 namespace ggtwin::test {
 
@@ -45,20 +42,11 @@ struct RobotiqStandInState {
   [[nodiscard]] int reported_position() const;  // gPO
 };
 
-class RobotiqStandIn {
+class RobotiqStandIn final : public hw::ModbusRtuStandIn {
  public:
   explicit RobotiqStandIn(RobotiqStandInOptions options = {});
-  RobotiqStandIn(const RobotiqStandIn&) = delete;
-  RobotiqStandIn& operator=(const RobotiqStandIn&) = delete;
-  ~RobotiqStandIn();
+  ~RobotiqStandIn() override;
 
-  // The pty's slave side, for the client.
-  [[nodiscard]] const std::string& device() const { return device_; }
-
-  // The next n requests are lost: neither acted on nor answered.
-  void drop_replies(int n);
-  // Answers nothing from now on (true) or again (false).
-  void set_silent(bool silent);
   // The gFLT code reported from now on (0: none); codes from 0x0A stop the fingers.
   void set_fault(std::uint8_t code);
   // Closing fingers stop at this position count with gOBJ 2; none: nothing to grip.
@@ -69,32 +57,21 @@ class RobotiqStandIn {
   [[nodiscard]] std::vector<std::vector<std::uint8_t>> write_frames() const;
 
  private:
-  void serve();
-  void step();                                       // the fingers up to now; with mutex_ held
-  void answer(const std::uint8_t* req, int length);  // with mutex_ held
-  void take_request();    // the request registers just written; with mutex_ held
-  void publish_status();  // the status registers as of now; with mutex_ held
+  void on_poll() override { step(); }
+  void before_reply(const std::uint8_t* req, int length) override;
+  void after_reply(const std::uint8_t* req, int length) override;
+  void step();            // the fingers up to now
+  void take_request();    // the request registers just written
+  void publish_status();  // the status registers as of now
 
   RobotiqStandInOptions options_;
-  std::string device_;
-  int master_fd_ = -1;
-  int slave_fd_ = -1;  // held open so the master never reads EIO between clients
-  modbus_t* ctx_ = nullptr;
-  modbus_mapping_t* map_ = nullptr;
-
-  mutable std::mutex mutex_;
   RobotiqStandInState state_;
   bool activation_requested_ = false;
   double activation_started_s_ = 0.0;
   double last_step_s_ = 0.0;
   std::uint8_t injected_fault_ = 0;
   std::optional<double> object_at_;
-  int drop_ = 0;
-  bool silent_ = false;
   std::vector<std::vector<std::uint8_t>> write_frames_;
-
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
 };
 
 }  // namespace ggtwin::test

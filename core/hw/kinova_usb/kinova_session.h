@@ -14,12 +14,12 @@
 #include <optional>
 #include <string>
 
-#include "dynamic_library.h"
-#include "frozen_reading.h"
+#include "ggtwin/hw/dynamic_library.h"
+#include "ggtwin/hw/frozen_reading.h"
+#include "ggtwin/hw/periodic_thread.h"
 #include "ggtwin/shared_resources.h"
 #include "ggtwin/twist.h"
 #include "kinova_api.h"
-#include "periodic_thread.h"
 
 namespace ggtwin::kinova {
 

@@ -10,7 +10,7 @@ target_include_directories(ggtwin_ros_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 target_include_directories(ggtwin_ros_common SYSTEM PUBLIC ${roscpp_INCLUDE_DIRS}
                                                            ${sensor_msgs_INCLUDE_DIRS}
                                                            ${geometry_msgs_INCLUDE_DIRS})
-target_link_libraries(ggtwin_ros_common PUBLIC ggtwin::core ggtwin_hw_common ${roscpp_LIBRARIES})
+target_link_libraries(ggtwin_ros_common PUBLIC ggtwin::core ggtwin::hw_common ${roscpp_LIBRARIES})
 set_target_properties(ggtwin_ros_common PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                    VISIBILITY_INLINES_HIDDEN ON)
 ggtwin_target_warnings(ggtwin_ros_common)

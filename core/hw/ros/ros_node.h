@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "periodic_thread.h"
+#include "ggtwin/hw/periodic_thread.h"
 
 namespace ggtwin::ros_bridge {
 

@@ -1,4 +1,4 @@
-#include "periodic_thread.h"
+#include "ggtwin/hw/periodic_thread.h"
 
 #include <exception>
 

@@ -1,4 +1,4 @@
-#include "dynamic_library.h"
+#include "ggtwin/hw/dynamic_library.h"
 
 #include <dlfcn.h>
 
