@@ -13,6 +13,11 @@ struct GripperState {
   double grip_force_n = 0.0;  // normal force on the fingers (0 where not measured)
 };
 
+// Threads: one thread configures a gripper, commands it and reads it (the control
+// loop's; parallel attempts each have their own rig and plugins). In the twin that same
+// thread steps the world, so a world participant's callback never runs beside state()
+// or a command; a real driver's own command thread does, and shares its state with
+// them behind a mutex.
 class Gripper : public Plugin {
  public:
   ~Gripper() override;

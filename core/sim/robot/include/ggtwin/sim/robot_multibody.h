@@ -51,6 +51,7 @@ class RobotMultiBody {
 
   [[nodiscard]] const RobotModel& model() const { return model_; }
   [[nodiscard]] btMultiBody& multibody() { return *multibody_; }
+  [[nodiscard]] const btMultiBody& multibody() const { return *multibody_; }
   [[nodiscard]] const Eigen::Isometry3d& T_world_base() const { return T_world_base_; }
 
   // Joint positions/velocities (size model().dof()) read from Bullet.
