@@ -58,13 +58,28 @@ add_test(NAME layering.TheCheckCatchesEachKindOfViolation
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py
                  --self-test)
 
-# Out-of-tree plugin: install this build into a scratch prefix, build tests/out_of_tree_plugin
-# against it with find_package(ggtwin), and load the result with the installed ggtwin.
+# Out of tree: this build installed once into a scratch prefix (the fixture), then
+# folders built against that prefix alone with find_package(ggtwin) and used with the
+# installed ggtwin: a plugin that loads (out_of_tree_plugin), and the walk of
+# docs/writing-a-gripper.md, a new hand with its own twin plugin checked and run in
+# static_household (out_of_tree_gripper).
+set(GGTWIN_TEST_PREFIX "${CMAKE_BINARY_DIR}/tests/installed")
+add_test(NAME out_of_tree.install
+         COMMAND bash -c "rm -rf \"$1\" && cmake --install \"$2\" --prefix \"$1\" > \"$1.log\" 2>&1 || { cat \"$1.log\"; exit 1; }"
+                 install "${GGTWIN_TEST_PREFIX}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(out_of_tree.install PROPERTIES FIXTURES_SETUP ggtwin_installed TIMEOUT 300)
 add_test(NAME out_of_tree_plugin_builds_and_loads
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin/run_test.sh"
-                 "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin"
+                 "${GGTWIN_TEST_PREFIX}" "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin"
                  "${CMAKE_BINARY_DIR}/tests/out_of_tree")
-set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES TIMEOUT 300)
+set_tests_properties(out_of_tree_plugin_builds_and_loads PROPERTIES
+                     FIXTURES_REQUIRED ggtwin_installed TIMEOUT 300)
+add_test(NAME out_of_tree_gripper_is_checked_and_runs_static_household
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_gripper/run_test.sh"
+                 "${GGTWIN_TEST_PREFIX}" "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_gripper"
+                 "${CMAKE_BINARY_DIR}/tests/out_of_tree_gripper")
+set_tests_properties(out_of_tree_gripper_is_checked_and_runs_static_household PROPERTIES
+                     FIXTURES_REQUIRED ggtwin_installed TIMEOUT 900)
 # Simulation: world/objects/lift test, and robot (URDF, arm, gripper, FCL) suites, each
 # against the twin's libraries it tests.
 ggtwin_add_test_suite(sim_world_tests sim_world ggtwin::sim_physics)

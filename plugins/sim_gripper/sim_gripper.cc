@@ -10,16 +10,11 @@
 // closing, neither finger gives back opening it has made. It was the cure for grips the
 // world's solver did not converge at 50 iterations; at 200 the force-limited squeeze
 // alone held more (static household 87 + 81 of 240 against 82 + 69 with the ratchet).
-// Contact and grip force come from the contact manifolds of the finger colliders
-// (the previous physics step). The pads' contacts persist until the bodies drift
+// Contact and grip force come from the pads' contact manifolds of the previous physics
+// step (pad_contacts.h); their points persist until the bodies drift
 // `pad_contact_breaking_m` apart (see NOTES.md, "Grips lost in mid-lift").
-#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
-#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -31,9 +26,10 @@
 #include "ggtwin/error.h"
 #include "ggtwin/gripper.h"
 #include "ggtwin/gripper_spec.h"
-#include "ggtwin/sim/contact_scan.h"
 #include "ggtwin/sim/finger_shape.h"
 #include "ggtwin/sim/finger_side.h"
+#include "ggtwin/sim/hand_mount.h"
+#include "ggtwin/sim/pad_contacts.h"
 #include "ggtwin/sim/physics_world.h"
 
 namespace {
@@ -152,8 +148,6 @@ class SimGripper final : public ggtwin::Gripper {
     gain_per_s_ = p.get_double("width_gain_per_s", 20.0,
                                "proportional gain of a width command: rate = gain * error");
     if (!(gain_per_s_ > 0.0)) p.fail("width_gain_per_s", "must be positive");
-    contact_distance_m_ = p.get_double("contact_distance_m", 0.002,
-                                       "a finger within this of something is in contact");
     const double friction =
         p.get_double("finger_friction", spec ? spec->datasheet.pad_friction : 1.0,
                      {"lateral friction of the pads", "the spec's pad_friction, or 1.0"});
@@ -183,18 +177,22 @@ class SimGripper final : public ggtwin::Gripper {
                                    "true: while closing, neither finger gives back opening");
     if (non_backdrivable_ && (motor_.size() != 2U || !side_[0].linear() || !side_[1].linear()))
       p.fail("non_backdrivable", "needs two prismatic fingers, each on its own motor");
-    // Bullet's float GJK misjudges millimetre shapes turned off the world's axes (its
-    // tolerances are absolute, made for bodies of 5 cm and more): a pad squeezing a
-    // cylinder or a face often gets no fresh contact point for seconds, and the grip
-    // lives on the points made while closing. Bullet drops those once the bodies drift
-    // by the manifold's breaking threshold (2 % of the smaller shape's size, 0.56 mm for
-    // a pad), and a held object falls in mid-lift. A rubber pad does not let go so.
-    pad_contact_breaking_m_ =
-        p.get_double("pad_contact_breaking_m", 0.004,
+    // The pads' contact points outlive Bullet's own breaking threshold (pad_contacts.h).
+    ggtwin::sim::PadContactOptions touch;
+    touch.contact_distance_m = p.get_double("contact_distance_m", touch.contact_distance_m,
+                                            "a finger within this of something is in contact");
+    if (!(touch.contact_distance_m >= 0.0)) p.fail("contact_distance_m", "must not be negative");
+    touch.breaking_m =
+        p.get_double("pad_contact_breaking_m", touch.breaking_m,
                      "the pads' contact points last until the bodies drift this far apart (at "
                      "most 0.02); 0: Bullet's own threshold");
-    if (!(pad_contact_breaking_m_ >= 0.0 && pad_contact_breaking_m_ <= 0.02))
+    if (!(touch.breaking_m >= 0.0 && touch.breaking_m <= 0.02))
       p.fail("pad_contact_breaking_m", "must be in [0, 0.02] m");
+    try {
+      pads_.emplace(*world, *robot_, std::array<int, 2>{link_[0], link_[1]}, touch);
+    } catch (const ggtwin::InputError& e) {  // a pad link without a collision shape
+      p.fail(spec ? "description" : "left_finger_joint", e.what());
+    }
     for (int k = 0; k < 2; ++k) {
       robot_->set_link_friction(link_[k], friction);
       robot_->set_link_spinning_friction(link_[k], spin);
@@ -205,9 +203,14 @@ class SimGripper final : public ggtwin::Gripper {
     robot_->set_positions(model.with_mimics(q));
     target_m_ = start;
     world_ = world;
-    world_->set_robot_hand(robot_name,
-                           {left, right, model.links()[static_cast<std::size_t>(link_[0])].name,
-                            model.links()[static_cast<std::size_t>(link_[1])].name});
+    ggtwin::sim::RobotHand hand{left,
+                                right,
+                                model.links()[static_cast<std::size_t>(link_[0])].name,
+                                model.links()[static_cast<std::size_t>(link_[1])].name,
+                                tool_link,
+                                ""};
+    if (spec) hand.palm_root_link = ggtwin::sim::hand_root_link(spec->urdf);
+    world_->set_robot_hand(robot_name, hand);
     participant_ = world_->add_participant("sim_gripper", [this](double dt) { step(dt); });
   }
   void cleanup() override { release(); }
@@ -284,39 +287,19 @@ class SimGripper final : public ggtwin::Gripper {
       robot_->set_motor(m.dof, v / lever, force_n_ * force_lever, dt_s);
     }
   }
-  // Contacts of each finger's collider with anything but the robot itself.
+  // Each pad's contacts with anything but the robot itself.
   void sense(double dt_s) {
-    const std::vector<const btCollisionObject*> finger = {robot_->collider(link_[0]),
-                                                          robot_->collider(link_[1])};
-    hold_pad_contacts(finger);
-    contact_[0] = contact_[1] = false;
-    force_[0] = force_[1] = 0.0;
-    ggtwin::sim::for_each_outside_contact(
-        *world_->dynamics().getDispatcher(), finger, &robot_->multibody(),
-        [&](const ggtwin::sim::OutsideContact& c) {
-          if (c.point->getDistance() > static_cast<btScalar>(contact_distance_m_)) return;
-          const int k = c.ours == finger[0] ? 0 : 1;
-          contact_[k] = true;
-          force_[k] += static_cast<double>(c.point->getAppliedImpulse()) / dt_s;
-        });
-  }
-  // Raises the breaking threshold of every manifold of a finger (Bullet sets it when a
-  // pair first overlaps; a threshold only ever widens here).
-  void hold_pad_contacts(const std::vector<const btCollisionObject*>& finger) const {
-    const auto threshold = static_cast<btScalar>(pad_contact_breaking_m_);
-    btDispatcher& d = *world_->dynamics().getDispatcher();
-    for (int m = 0; m < d.getNumManifolds(); ++m) {
-      btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-      const bool ours = pm->getBody0() == finger[0] || pm->getBody0() == finger[1] ||
-                        pm->getBody1() == finger[0] || pm->getBody1() == finger[1];
-      if (ours && pm->getContactBreakingThreshold() < threshold)
-        pm->setContactBreakingThreshold(threshold);
+    const auto reading = pads_->sense(dt_s);
+    for (int k = 0; k < 2; ++k) {
+      contact_[k] = reading[static_cast<std::size_t>(k)].contact;
+      force_[k] = reading[static_cast<std::size_t>(k)].force_n;
     }
   }
   void release() {
     if (world_ == nullptr) return;
     world_->remove_participant(participant_);
     world_ = nullptr;
+    pads_.reset();
     robot_.reset();
   }
 
@@ -333,7 +316,8 @@ class SimGripper final : public ggtwin::Gripper {
   ggtwin::GripperGeometry hand_ = ggtwin::kKg2Geometry;
   double max_width_m_ = hand_.max_opening_m, max_rate_mps_ = hand_.max_speed_mps,
          press_rate_mps_ = 0.4, max_force_n_ = hand_.max_force_n, force_n_ = hand_.grip_force_n;
-  double gain_per_s_ = 20.0, contact_distance_m_ = 0.002, pad_contact_breaking_m_ = 0.004;
+  double gain_per_s_ = 20.0;
+  std::optional<ggtwin::sim::PadContacts> pads_;
   double target_m_ = hand_.max_opening_m, rate_mps_ = 0.0;
   bool velocity_mode_ = false;
   bool contact_[2] = {false, false};

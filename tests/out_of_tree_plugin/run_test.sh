@@ -1,11 +1,9 @@
 #!/usr/bin/env bash
-# Installs the ggtwin build in $1 into a scratch prefix, builds the plugin in $2 against
-# that prefix only, and checks that the installed ggtwin lists it and its own plugins.
+# Builds the plugin in $2 against the ggtwin installed in the prefix $1 only, and checks
+# that the installed ggtwin lists it and its own plugins.
 set -euo pipefail
-build_dir=$1 src_dir=$2 work=$3
+prefix=$1 src_dir=$2 work=$3
 rm -rf "$work"
-prefix="$work/prefix"
-cmake --install "$build_dir" --prefix "$prefix" > "$work.install.log" 2>&1 || { cat "$work.install.log"; exit 1; }
 cmake -S "$src_dir" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$work/build"
 test -f "$work/build/plugins/libggtwin_plugin_out_of_tree_gripper.so"

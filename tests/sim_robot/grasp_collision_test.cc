@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "bare_bullet_world.h"
+#include "ggtwin/error.h"
 #include "ggtwin/sim/bullet_world.h"
 #include "test_box.h"
 
@@ -119,6 +121,45 @@ TEST(GraspCollision, WorldObjectsConvertFromBulletShapes) {
   EXPECT_EQ(hit.object_id, id);
   EXPECT_FALSE(c.check_pose(top_down(0.35, 0.10, 0.025), 0.07).collides);
   EXPECT_EQ(c.check_pose(top_down(0.35, 0.10, 0.025), 0.03).object_name, "ball");
+}
+
+}  // namespace
+
+namespace {
+
+ggtwin::sim::GripperLinks franka_links() {
+  ggtwin::sim::GripperLinks l;
+  l.left_finger_joint = "franka_finger_joint1";
+  l.right_finger_joint = "franka_finger_joint2";
+  l.camera_link = "";
+  return l;
+}
+
+const ggtwin::sim::RobotModel& franka() {
+  static const auto m = ggtwin::sim::RobotModel::from_urdf_file(
+      std::filesystem::path(GGTWIN_SOURCE_DIR) / "robots/franka_hand/franka_hand.urdf");
+  return m;
+}
+
+// The Franka-class body carries no tool frame: its 200 x 60 x 60 mm box sits on the
+// link above it. With the hand's root named, the body is the palm; without, the tool
+// link's own shapes (none) are.
+TEST(GraspCollision, ThePalmIsEveryLinkFixedBetweenTheHandsRootAndTheTool) {
+  auto links = franka_links();
+  EXPECT_EQ(GraspCollisionChecker(franka(), links).gripper_boxes(0.08).size(), 2U);  // pads
+  links.palm_root_link = "franka_hand_flange";
+  const auto boxes = GraspCollisionChecker(franka(), links).gripper_boxes(0.08);
+  ASSERT_EQ(boxes.size(), 3U);
+  EXPECT_EQ(boxes[2].part, "palm");
+  EXPECT_NEAR(boxes[2].size_m.x(), 0.2, 1e-12);
+  // 103.4 mm above the tool point, the body's centre 30 mm above its face.
+  EXPECT_NEAR(boxes[2].T_tool_box.translation().z(), -0.1034 + 0.03, 1e-9);
+}
+
+TEST(GraspCollision, APalmRootNotFixedAboveTheToolIsRefused) {
+  auto links = franka_links();
+  links.palm_root_link = "franka_finger1";  // below a prismatic joint
+  EXPECT_THROW(GraspCollisionChecker(franka(), links), ggtwin::InputError);
 }
 
 }  // namespace

@@ -227,7 +227,20 @@ GraspCollisionChecker::GraspCollisionChecker(const RobotModel& model, const Grip
     if (!slides && !impl_->model) impl_->model = model;
     add_link(pad_link, part, k, slides ? ji : -1);
   }
-  add_link(tool, "palm", -1, -1);
+  // The palm: the tool link and, through fixed joints, its ancestors up to the hand's root.
+  for (int link = tool;;) {
+    add_link(link, "palm", -1, -1);
+    const RobotLink& l = model.links()[static_cast<std::size_t>(link)];
+    if (links.palm_root_link.empty() || l.name == links.palm_root_link) break;
+    const int parent_joint = l.parent_joint;
+    const RobotJoint* j =
+        parent_joint < 0 ? nullptr : &model.joints()[static_cast<std::size_t>(parent_joint)];
+    if (j == nullptr || j->type != RobotJoint::Type::fixed)
+      throw InputError("robot '" + model.name() + "': the hand's root link '" +
+                       links.palm_root_link + "' is not fixed above the tool link '" +
+                       links.tool_link + "'");
+    link = j->parent_link;
+  }
   if (!links.camera_link.empty()) add_link(model.link_index(links.camera_link), "camera", -1, -1);
 }
 

@@ -203,6 +203,7 @@ ImageOptions with_gripper_spec(ImageOptions io, const DatagenOptions& options, b
   io.hand_links.right_finger_joint = spec.finger_joints[1];
   io.hand_links.left_pad_link = spec.pad_links[0];
   io.hand_links.right_pad_link = spec.pad_links[1];
+  io.hand_links.palm_root_link = hand_root_link(spec.urdf);
   io.candidates.from_spec = true;
   io.candidates.jaw_m = spec.pad.finger_width_m;
   io.candidates.pad_below_tool_m = spec.pad.tip_below_tool_m;

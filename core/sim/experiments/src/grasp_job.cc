@@ -152,6 +152,8 @@ HandParts hand_parts(const Scenario& scenario, const PhysicsWorld& world,
   out.links.right_finger_joint = hand->right_finger_joint;
   out.links.left_pad_link = hand->left_pad_link;
   out.links.right_pad_link = hand->right_pad_link;
+  out.links.tool_link = hand->tool_link;
+  out.links.palm_root_link = hand->palm_root_link;
   const RobotModel& model = robot.model();
   const auto pad_of = [&](const std::string& joint, const std::string& pad) {
     const FingerSide side(model, joint, pad, out.links.tool_link);

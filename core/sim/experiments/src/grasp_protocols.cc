@@ -14,6 +14,7 @@
 #include "ggtwin/error.h"
 #include "ggtwin/operator_console.h"
 #include "ggtwin/ordered_jobs.h"
+#include "ggtwin/plugin_kind.h"
 #include "ggtwin/progress_meter.h"
 #include "ggtwin/protocol.h"
 #include "ggtwin/rig.h"
@@ -44,6 +45,10 @@ Json run_identity(const GraspProtocolConfig& c, const Scenario& scenario, std::u
              {"controllers", controllers},
              {"sigmas", c.sigmas},
              {"jobs", jobs}};
+  // The plugin of each role: another gripper or camera is another run.
+  Json roles = Json::object();
+  for (const auto& [kind, binding] : scenario.roles) roles[to_string(kind)] = binding.plugin;
+  id["roles"] = roles;
   // Another kind of error is another run: resuming must not mix them.
   if (c.pose_feedback == PoseFeedback::commanded) id["pose_feedback"] = "commanded";
   if (shard) id["shard"] = {{"index", shard->index}, {"count", shard->count}};
@@ -58,6 +63,7 @@ void check_or_write_identity(const std::filesystem::path& dir, const Json& ident
     Json a = old, b = identity;
     if (a.is_object()) a.erase("scenario_file");
     b.erase("scenario_file");
+    if (a.is_object() && !a.contains("roles")) b.erase("roles");  // written before roles were
     if (old.is_discarded() || a != b)
       throw InputError(dir.string() + " holds results of a different run (" + file.string() +
                        "); give another --out or remove it");

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "ggtwin/error.h"
+#include "ggtwin/sim/robot_model.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -102,6 +103,10 @@ std::string mount_hand_urdf(const std::filesystem::path& arm_urdf,
   TiXmlPrinter printer;
   arm.xml.Accept(&printer);
   return printer.CStr();
+}
+
+std::string hand_root_link(const std::filesystem::path& hand_urdf) {
+  return RobotModel::from_urdf_file(hand_urdf).links().front().name;
 }
 
 }  // namespace ggtwin::sim

@@ -21,7 +21,10 @@ namespace ggtwin::sim {
 
 // The links and joints that make up the gripper in a RobotModel.
 struct GripperLinks {
-  std::string tool_link = "tool_frame";  // its collisions are the palm
+  std::string tool_link = "tool_frame";
+  // The palm: the collisions of the tool link and of the links fixed between it and
+  // this one, the hand's root (empty: the tool link's alone).
+  std::string palm_root_link;
   std::string left_finger_joint = "finger_joint_1";
   std::string right_finger_joint = "finger_joint_2";
   // The links carrying the pads; empty: each finger joint's child link.
@@ -51,8 +54,9 @@ struct GraspCollision {
 
 class GraspCollisionChecker {
  public:
-  // The gripper's boxes from `model` (every collision box of the tool link, the finger
-  // links and the camera link; a non-box gripper shape is an InputError).
+  // The gripper's boxes from `model` (every collision box of the palm's links, the pads
+  // and the camera link; a non-box gripper shape, or a palm root that is not fixed
+  // above the tool link, is an InputError).
   explicit GraspCollisionChecker(const RobotModel& model, const GripperLinks& links = {});
   ~GraspCollisionChecker();
   GraspCollisionChecker(GraspCollisionChecker&&) noexcept;

@@ -62,6 +62,10 @@ struct RobotHand {
   std::string right_finger_joint;
   std::string left_pad_link;  // the links carrying the pads; empty: each joint's child
   std::string right_pad_link;
+  std::string tool_link = "tool_frame";  // the point between the fingertips
+  // The hand's root link (where it is mounted): the links fixed between it and the tool
+  // link carry the palm. Empty: the tool link's own shapes are the palm.
+  std::string palm_root_link;
 };
 
 class PhysicsWorld : public World {

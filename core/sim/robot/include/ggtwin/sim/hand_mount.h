@@ -16,4 +16,8 @@ namespace ggtwin::sim {
 std::string mount_hand_urdf(const std::filesystem::path& arm_urdf,
                             const std::filesystem::path& hand_urdf, const std::string& flange_link);
 
+// The root link of a hand-alone URDF: the link mount_hand_urdf joins to the flange, and
+// the top of the hand's palm (RobotHand::palm_root_link). InputError as RobotModel's.
+std::string hand_root_link(const std::filesystem::path& hand_urdf);
+
 }  // namespace ggtwin::sim
