@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the plugin in $2 against the ggtwin installed in the prefix $1 only, and checks
-# that the installed ggtwin lists it and its own plugins.
+# that the installed ggtwin lists it and its own plugins; runs the driver-helper program
+# built beside it (a stand-in Modbus device polled by a command thread).
 set -euo pipefail
 prefix=$1 src_dir=$2 work=$3
 rm -rf "$work"
@@ -13,4 +14,8 @@ list=$(env -u LD_LIBRARY_PATH GGTWIN_PLUGIN_PATH="$work/build/plugins" "$prefix/
 echo "$list"
 grep -q '"name": "out_of_tree_gripper"' <<<"$list"
 grep -q '"path": "'"$prefix"'/lib/ggtwin/plugins/libggtwin_plugin_kinematic_arm.so"' <<<"$list"
+# The driver helpers: a stand-in Modbus device and the command thread, where installed.
+if [ -f "$prefix/lib/libggtwin_hw_standin.a" ]; then
+  "$work/build/standin_round_trip"
+fi
 echo "out-of-tree plugin built against $prefix and loaded"

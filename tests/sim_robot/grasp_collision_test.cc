@@ -2,6 +2,7 @@
 // and colliding poses, and approach sweeps that report the first part and distance.
 #include "ggtwin/sim/grasp_collision.h"
 
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -160,6 +161,70 @@ TEST(GraspCollision, APalmRootNotFixedAboveTheToolIsRefused) {
   auto links = franka_links();
   links.palm_root_link = "franka_finger1";  // below a prismatic joint
   EXPECT_THROW(GraspCollisionChecker(franka(), links), ggtwin::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// Two sliding fingers whose pads are upright cylinders (10 mm radius, 50 mm long,
+// centred 25 mm below the tool point), on a bare hand.
+const ggtwin::sim::RobotModel& cylinder_hand() {
+  const auto finger = [](const std::string& k, const std::string& yaw) {
+    return "<joint name=\"slide_" + k +
+           "\" type=\"prismatic\"><parent link=\"tool\"/>"
+           "<child link=\"pad_" +
+           k + "\"/><origin rpy=\"0 0 " + yaw +
+           "\"/>"
+           "<axis xyz=\"1 0 0\"/><limit lower=\"0\" upper=\"0.04\" effort=\"50\" "
+           "velocity=\"0.1\"/></joint><link name=\"pad_" +
+           k +
+           "\"><inertial><mass "
+           "value=\"0.05\"/><inertia ixx=\"1e-5\" iyy=\"1e-5\" izz=\"1e-5\" ixy=\"0\" "
+           "ixz=\"0\" iyz=\"0\"/></inertial><collision><origin xyz=\"0.01 0 -0.025\"/>"
+           "<geometry><cylinder radius=\"0.01\" length=\"0.05\"/></geometry></collision>"
+           "</link>";
+  };
+  static const auto m = ggtwin::sim::RobotModel::from_urdf_string(
+      "<robot name=\"cylinder_hand\"><link name=\"tool\"><inertial><mass value=\"0.5\"/>"
+      "<inertia ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+      "</inertial></link>" +
+          finger("l", "0") + finger("r", "3.141592653589793") + "</robot>",
+      "cylinder_hand.urdf");
+  return m;
+}
+
+ggtwin::sim::GripperLinks cylinder_hand_links() {
+  ggtwin::sim::GripperLinks links;
+  links.tool_link = "tool";
+  links.left_finger_joint = "slide_l";
+  links.right_finger_joint = "slide_r";
+  links.camera_link = "";
+  return links;
+}
+
+// A 1 mm ball at (x, y, z) in the tool frame (the tool at the origin, unrotated).
+bool ball_hits(double x, double y, double z) {
+  GraspCollisionChecker c(cylinder_hand(), cylinder_hand_links());
+  btSphereShape ball(0.001f);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  c.add_shape(1, "ball", ball, T);
+  return c.check_pose(Eigen::Isometry3d::Identity(), 0.06).collides;
+}
+
+// With the fingers 60 mm open the left pad's axis stands at x = 40 mm: a ball on the axis
+// hits it, one in the corner of the pad's bounding box (outside the round) does not.
+TEST(GraspCollision, ACylinderPadCollidesAsACylinderNotItsBox) {
+  EXPECT_TRUE(ball_hits(0.04, 0.0, -0.025));
+  EXPECT_TRUE(ball_hits(0.04 + 0.0105, 0.0, -0.025));      // just inside the radius plus the ball's
+  EXPECT_FALSE(ball_hits(0.04 + 0.0085, 0.0085, -0.025));  // 12 mm off the axis, in the box
+  EXPECT_FALSE(ball_hits(0.04, 0.0, -0.052));              // below the pad's end
+  const auto boxes =
+      GraspCollisionChecker(cylinder_hand(), cylinder_hand_links()).gripper_boxes(0.06);
+  ASSERT_EQ(boxes.size(), 2U);
+  EXPECT_NEAR(boxes[0].size_m.x(), 0.02, 1e-12);  // the bounding box, for drawing
+  EXPECT_NEAR(boxes[0].size_m.z(), 0.05, 1e-12);
 }
 
 }  // namespace

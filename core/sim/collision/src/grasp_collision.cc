@@ -44,7 +44,7 @@ struct GraspCollisionChecker::Impl {
     std::string part;
     Eigen::Isometry3d T_tool_box;
     Eigen::Vector3d size_m;
-    std::shared_ptr<fcl::Boxd> box;
+    std::shared_ptr<fcl::CollisionGeometryd> shape;  // a box, a cylinder or a sphere
     int side = -1;  // 0 left, 1 right finger; -1 fixed to the tool (palm, camera)
     // A pad on its sliding joint moves by the joint's position along axis_tool (the
     // motor's, or m q + offset for a mimic joint); any other finger box (a linkage's)
@@ -161,7 +161,7 @@ struct GraspCollisionChecker::Impl {
     for (const Part& p : parts) {
       const Eigen::Isometry3d T_tool_box = place(p, opening_m);
       fcl::CollisionObjectd box(
-          p.box, fcl::Transform3d(Eigen::Isometry3d(T_base_tool * T_tool_box).matrix()));
+          p.shape, fcl::Transform3d(Eigen::Isometry3d(T_base_tool * T_tool_box).matrix()));
       box.computeAABB();
       for (const Obstacle& o : obstacles) {
         for (const Geometry& g : o.pieces) {
@@ -191,14 +191,29 @@ GraspCollisionChecker::GraspCollisionChecker(const RobotModel& model, const Grip
   auto add_link = [&](int link, const std::string& part, int side, int joint) {
     const RobotLink& l = model.links()[static_cast<std::size_t>(link)];
     for (const RobotShape& s : l.collisions) {
-      if (s.kind != RobotShape::Kind::box)
-        throw InputError("robot '" + model.name() + "' link '" + l.name +
-                         "': grasp collision checks need box shapes for the gripper");
       Impl::Part p;
+      // Cylinders lie along their frame's z in URDF and in FCL alike; size_m is the
+      // shape's bounding box for those who draw the hand.
+      switch (s.kind) {
+        case RobotShape::Kind::box:
+          p.shape = std::make_shared<fcl::Boxd>(s.size_m);
+          p.size_m = s.size_m;
+          break;
+        case RobotShape::Kind::cylinder:
+          p.shape = std::make_shared<fcl::Cylinderd>(s.size_m.x(), s.size_m.z());
+          p.size_m = {2.0 * s.size_m.x(), 2.0 * s.size_m.x(), s.size_m.z()};
+          break;
+        case RobotShape::Kind::sphere:
+          p.shape = std::make_shared<fcl::Sphered>(s.size_m.x());
+          p.size_m = Eigen::Vector3d::Constant(2.0 * s.size_m.x());
+          break;
+        case RobotShape::Kind::mesh:
+          throw InputError("robot '" + model.name() + "' link '" + l.name +
+                           "': grasp collision checks take boxes, cylinders and spheres for "
+                           "the gripper, not meshes");
+      }
       p.part = part;
       p.T_tool_box = T_tool_root * T0[static_cast<std::size_t>(link)] * s.T_link_shape;
-      p.size_m = s.size_m;
-      p.box = std::make_shared<fcl::Boxd>(s.size_m);
       p.side = side;
       p.link = link;
       p.T_link_shape = s.T_link_shape;
