@@ -339,7 +339,8 @@ void add_analyze_command(CLI::App& app, Runner& run) {
   cmd->add_option("--html", args->html, "Write the analysis page (images in <stem>_files/)");
   cmd->add_option("--what-if", args->what_if,
                   "Replay --attempt with one change: friction=Kx, force=Kx, speed=Kx, "
-                  "offset_mm=DX,DY, angle_deg=D, depth_mm=D; none (unchanged, checks the replay "
+                  "offset_mm=DX,DY, angle_deg=D, depth_mm=D, release_mm=H (the gripper opens "
+                  "once the lift has raised the tool H mm); none (unchanged, checks the replay "
                   "is faithful); auto (a standard set, smallest first)");
   cmd->add_option("--scenario", args->scenario,
                   "The run's scenario file, where run.json's path no longer holds it");

@@ -17,7 +17,8 @@ namespace {
 using Json = nlohmann::json;
 
 const char* const kForms =
-    "friction=Kx, force=Kx, speed=Kx, offset_mm=DX,DY, angle_deg=D, depth_mm=D, none or auto";
+    "friction=Kx, force=Kx, speed=Kx, offset_mm=DX,DY, angle_deg=D, depth_mm=D, release_mm=H, "
+    "none or auto";
 
 double number(const std::string& text, const std::string& spec) {
   std::size_t used = 0;
@@ -88,6 +89,11 @@ WhatIfChange parse_what_if(const std::string& spec) {
   } else if (key == "depth_mm") {
     w.change.depth_m = 1e-3 * number(value, spec);
     w.size = std::abs(number(value, spec)) / 10.0;
+  } else if (key == "release_mm") {
+    // Not a nudge but an event, so no size: the standard set never includes it.
+    w.change.release_lift_m = 1e-3 * number(value, spec);
+    if (!(w.change.release_lift_m > 0.0))
+      throw InputError("--what-if " + spec + ": release_mm takes the lift height (mm, > 0)");
   } else {
     throw InputError("--what-if '" + spec + "': unknown factor '" + key + "' (forms: " + kForms +
                      ")");

@@ -22,7 +22,8 @@ struct WhatIfChange {
   double size = 0.0;  // how big a change it is (for "the smallest that saves it")
 };
 
-// friction=Kx | force=Kx | speed=Kx | offset_mm=DX,DY | angle_deg=D | depth_mm=D | none.
+// friction=Kx | force=Kx | speed=Kx | offset_mm=DX,DY | angle_deg=D | depth_mm=D |
+// release_mm=H | none.
 // Anything else is an InputError naming the forms.
 WhatIfChange parse_what_if(const std::string& spec);
 // The standard set `--what-if auto` tries, smallest first.

@@ -1,8 +1,9 @@
 // `ggtwin analyze` in the real twin on the test blocks: failures scripted so that
-// their cause is known (a held attempt replayed with one factor changed, a block too
-// heavy for the grip, an object moved after the only look, too little time) each get
-// their class; an unchanged replay is bit-identical, record and evidence; the page
-// shows each failure; bad input exits 2.
+// their cause is known (a held attempt replayed with one factor changed, the gripper
+// opened in the lift, a block too heavy for the grip, an object moved after the only
+// look, too little time) each get their class, as do the scenes of their own in
+// scripted_scenes_test.cc; an unchanged replay is bit-identical, record and evidence;
+// the page shows each failure; bad input exits 2.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,19 +16,6 @@ namespace ggtwin::test {
 namespace {
 
 using Json = nlohmann::json;
-
-Json json_of(const ProcessResult& r) {
-  std::istringstream in(r.output);
-  std::string line, text;
-  bool started = false;
-  while (std::getline(in, line)) {
-    if (!started && line.rfind('{', 0) == 0) started = true;
-    if (started) text += line + "\n";
-  }
-  Json j = Json::parse(text, nullptr, false);
-  EXPECT_FALSE(j.is_discarded()) << r.output;
-  return j;
-}
 
 // One held attempt on each block (job 0: block, job 1: bar), open loop, every
 // attempt's evidence kept; a run of its own for each test (ctest runs them in parallel).
@@ -99,11 +87,13 @@ TEST_F(FailureAnalysis, ScriptedFailuresGetTheirClass) {
       // in about 20 ms); it slides 10 mm in the closed fingers, then out of them.
       {1, "friction=0.017x", "slip_in_lift"},
   };
-  // No single change scripts dropped, one_finger, pushed_or_tipped or solver_artefact
-  // here: a weakened grip slides over 10 mm along the pads before it lets go (slip
-  // first); the fingers close independently, so the first to touch pushes the block
-  // onto the other; the descent stops and the close starts at the first touch, so
-  // nothing moves the block before closing; and force=Kx stops at the 40 N rating.
+  // A weakened grip slides over 10 mm along the pads before it lets go (slip first, so
+  // never dropped: that is release_mm, below); the fingers close independently, so the
+  // first to touch pushes a block this light onto the other (one_finger needs a heavy
+  // object); a finger landing on a block pushes the tool up, so the descent stops before
+  // the block moves (pushed_or_tipped needs a light ball); and force=Kx stops at the
+  // 40 N rating (solver_artefact needs a starved solver). Those three are scenes of
+  // their own (scripted_scenes_test.cc).
   for (const Case& c : cases) {
     const Json w = replay(c.job, c.what_if);
     EXPECT_EQ(w["success"], false) << c.what_if << ": " << w;
@@ -120,6 +110,20 @@ TEST_F(FailureAnalysis, ScriptedFailuresGetTheirClass) {
     if (edge["success"] == false) break;
   }
   EXPECT_EQ(edge["class"], "off_graspable_part") << edge;
+}
+
+// The gripper sent open 30 mm into the lift (a premature release): the block, held by
+// both pads until then, falls out before it can slide 10 mm in them.
+TEST_F(FailureAnalysis, AGripOpenedInTheLiftIsDropped) {
+  const Json w = replay(0, "release_mm=30");
+  EXPECT_EQ(w["success"], false) << w;
+  EXPECT_EQ(w["class"], "dropped") << w;
+  const Json a = json_of(run_ggtwin("analyze " + w["replay_dir"].get<std::string>() + " --json"));
+  const std::string detail = a["attempts_analysed"][0]["detail"].get<std::string>();
+  // Lost at the stated height: the tool rises a few millimetres more while the pads part.
+  const int lost_mm = std::stoi(detail.substr(detail.find("after ") + 6));
+  EXPECT_GE(lost_mm, 30) << detail;
+  EXPECT_LE(lost_mm, 45) << detail;
 }
 
 TEST(FailureAnalysisRuns, AHeavyBlockIsAWeakGripThatMoreFrictionOrForceSaves) {
@@ -223,9 +227,10 @@ TEST_F(FailureAnalysis, BadInputExitsTwoWithOneLine) {
   for (const std::string& args :
        {"analyze " + run + " --attempt 0 --what-if wobble=2",
         "analyze " + run + " --attempt 0 --what-if friction=-1x",
-        "analyze " + run + " --attempt 0 --what-if offset_mm=5", "analyze " + run + " --attempt 99",
-        "analyze " + run + " --attempt x1", "analyze " + run + " --what-if none",
-        std::string("analyze /nonexistent/run")}) {
+        "analyze " + run + " --attempt 0 --what-if offset_mm=5",
+        "analyze " + run + " --attempt 0 --what-if release_mm=0",
+        "analyze " + run + " --attempt 99", "analyze " + run + " --attempt x1",
+        "analyze " + run + " --what-if none", std::string("analyze /nonexistent/run")}) {
     const auto r = run_ggtwin(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("error"), std::string::npos) << args << "\n" << r.output;

@@ -32,6 +32,21 @@ inline std::string blocks_scenario(const std::string& kind, const std::string& c
          "controller: closed_loop\n";
 }
 
+// The JSON a `ggtwin ... --json` printed: from its first line that opens an object on
+// (progress lines come before it).
+inline nlohmann::json json_of(const ProcessResult& r) {
+  std::istringstream in(r.output);
+  std::string line, text;
+  bool started = false;
+  while (std::getline(in, line)) {
+    if (!started && line.rfind('{', 0) == 0) started = true;
+    if (started) text += line + "\n";
+  }
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << r.output;
+  return j;
+}
+
 inline std::filesystem::path write_scenario(const std::string& name, const std::string& text) {
   const auto dir = scratch_dir(name);
   const auto file = dir / "scenario.yaml";

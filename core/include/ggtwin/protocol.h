@@ -32,9 +32,12 @@ struct WhatIf {
   double offset_y_m = 0.0;
   double angle_rad = 0.0;  // every detected grasp turned about base z
   double depth_m = 0.0;    // every detected grasp taken this much deeper
+  // > 0: the gripper is sent open once the lift has raised the tool this far, and kept
+  // open (a premature release: a controller fault, an operator's stop)
+  double release_lift_m = 0.0;
   [[nodiscard]] bool neutral() const {
     return friction_scale == 1.0 && force_scale == 1.0 && speed_scale == 1.0 && offset_x_m == 0.0 &&
-           offset_y_m == 0.0 && angle_rad == 0.0 && depth_m == 0.0;
+           offset_y_m == 0.0 && angle_rad == 0.0 && depth_m == 0.0 && release_lift_m == 0.0;
   }
 };
 

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
+#include <optional>
 
 #include "attempt_evidence.h"
 #include "attempt_record.h"
@@ -95,7 +97,8 @@ void return_to_start(Rig& rig, PhysicsWorld& world, const Eigen::Isometry3d& T_s
 }
 
 // The replay's change to the detections (the grasp moved, turned, deepened) and to the
-// controller's commands (its speed, its closing force); friction is the job's to change.
+// controller's commands (its speed, its closing force, an opening in the lift); friction
+// is the job's to change.
 void apply_what_if(const WhatIf& w, ControlLoop& loop) {
   if (w.offset_x_m != 0.0 || w.offset_y_m != 0.0 || w.angle_rad != 0.0 || w.depth_m != 0.0) {
     loop.add_detection_hook([w](Detection& d) {
@@ -112,6 +115,28 @@ void apply_what_if(const WhatIf& w, ControlLoop& loop) {
       if (c.gripper == GripperCommandKind::width) c.gripper_force_limit_n *= w.force_scale;
     });
   }
+  if (w.release_lift_m > 0.0) {
+    // The tool's height and the widest opening come from what the controller is given;
+    // from the cycle the tool is release_lift_m above where the lift began, every
+    // command opens the fingers.
+    struct Release {
+      double tool_z_m = 0.0, max_width_m = 0.0;
+      std::optional<double> lift_z_m;
+      bool open = false;
+    };
+    auto s = std::make_shared<Release>();
+    loop.add_observation_hook([s](Observation& o) {
+      s->tool_z_m = o.T_base_tool.translation().z();
+      s->max_width_m = o.gripper.max_width_m;
+    });
+    loop.add_command_hook([w, s](ControlCommand& c) {
+      if (!s->lift_z_m && c.stage == AttemptStage::lift) s->lift_z_m = s->tool_z_m;
+      if (s->lift_z_m && s->tool_z_m - *s->lift_z_m >= w.release_lift_m) s->open = true;
+      if (!s->open) return;
+      c.gripper = GripperCommandKind::width;
+      c.gripper_value = s->max_width_m;
+    });
+  }
 }
 
 Json what_if_json(const WhatIf& w) {
@@ -122,6 +147,7 @@ Json what_if_json(const WhatIf& w) {
   if (w.offset_x_m != 0.0 || w.offset_y_m != 0.0) j["offset_xy_m"] = {w.offset_x_m, w.offset_y_m};
   if (w.angle_rad != 0.0) j["angle_rad"] = w.angle_rad;
   if (w.depth_m != 0.0) j["depth_m"] = w.depth_m;
+  if (w.release_lift_m > 0.0) j["release_lift_m"] = w.release_lift_m;
   return j;
 }
 
