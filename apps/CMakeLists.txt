@@ -6,13 +6,21 @@ target_include_directories(ggtwin SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(ggtwin PRIVATE ggtwin::core ggtwin::sim CLI11::CLI11 nlohmann_json::nlohmann_json
                              opencv_core opencv_imgcodecs opencv_imgproc)
 ggtwin_target_warnings(ggtwin)
-# The 3-D replay page (apps/replay/viewer.html), embedded so that `ggtwin report` needs
-# no installed data file of its own.
-file(READ "${CMAKE_CURRENT_SOURCE_DIR}/replay/viewer.html" GGTWIN_REPLAY_VIEWER_HTML)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-                                       "${CMAKE_CURRENT_SOURCE_DIR}/replay/viewer.html")
-configure_file(replay/viewer_html.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/replay_viewer_html.h"
-               @ONLY)
+# The 3-D replay page, the pair view of `ggtwin compare --html` and the depth-frame
+# drawing both use (apps/replay/), embedded so that the app needs no installed data file
+# of its own.
+foreach(embed "viewer.html;kReplayViewerHtml;replay_viewer_html.h"
+              "pair_view.html;kPairViewHtml;pair_view_html.h"
+              "depth_frames.js;kDepthFramesJs;depth_frames_js.h")
+  list(GET embed 0 GGTWIN_EMBED_FILE)
+  list(GET embed 1 GGTWIN_EMBED_NAME)
+  list(GET embed 2 header)
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/replay/${GGTWIN_EMBED_FILE}" GGTWIN_EMBED_TEXT)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                                         "${CMAKE_CURRENT_SOURCE_DIR}/replay/${GGTWIN_EMBED_FILE}")
+  configure_file(replay/embedded_text.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/${header}"
+                 @ONLY)
+endforeach()
 target_include_directories(ggtwin PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 # `ggtwin eval` runs the detector's pipeline (ggcnn_net); `ggtwin train` needs libtorch.
 target_link_libraries(ggtwin PRIVATE ggcnn_net)

@@ -21,6 +21,7 @@
 #include "ggtwin/rate_comparison.h"
 #include "ggtwin/scenario_suite.h"
 #include "ggtwin/wilson_interval.h"
+#include "paired_frames.h"
 #include "run_comparison.h"
 #include "trial_records.h"
 
@@ -259,7 +260,12 @@ int run_compare(const Args& a) {
     second = {a.runs[1], read_trial_records(trials_of(a.runs[1]))};
   }
   const Json c = compare_runs(first, second);
-  if (!a.html.empty()) write_text_atomically(a.html, comparison_html(c));
+  if (!a.html.empty()) {
+    std::string page = comparison_html(c);
+    // Two runs' folders: their paired attempts' depth frames side by side.
+    if (a.runs[1] != "paper") page += write_paired_frames(first, second, a.html);
+    write_text_atomically(a.html, page);
+  }
   if (a.json)
     std::cout << c.dump(2) << "\n";
   else

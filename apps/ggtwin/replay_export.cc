@@ -1,8 +1,13 @@
 #include "replay_export.h"
 
 #include <cstdlib>
+#include <map>
+#include <set>
 
+#include "depth_frames_js.h"
 #include "ggtwin/atomic_file.h"
+#include "ggtwin/error.h"
+#include "ggtwin/sim/evidence_meshes.h"
 #include "replay_viewer_html.h"
 #include "trial_records.h"
 
@@ -10,7 +15,8 @@ namespace ggtwin::cli {
 
 using Json = nlohmann::json;
 
-ReplayExport::ReplayExport(const std::filesystem::path& report_dir) : dir_(report_dir / "replay") {
+ReplayExport::ReplayExport(const std::filesystem::path& report_dir)
+    : dir_(report_dir / "replay"), run_dir_(report_dir.parent_path()) {
   const char* env = std::getenv("GGTWIN_THREE_JS_DIR");
   const std::filesystem::path three =
       env != nullptr && *env != '\0' ? env : "/usr/share/javascript/three";
@@ -22,10 +28,11 @@ ReplayExport::ReplayExport(const std::filesystem::path& report_dir) : dir_(repor
                " (install Debian's libjs-three, or set GGTWIN_THREE_JS_DIR)";
     return;
   }
-  std::filesystem::create_directories(dir_);
+  std::filesystem::create_directories(dir_ / "meshes");
   copy_file_atomically(lib, dir_ / "three.min.js");
   copy_file_atomically(controls, dir_ / "OrbitControls.js");
   write_text_atomically(dir_ / "viewer.html", kReplayViewerHtml);
+  write_text_atomically(dir_ / "depth_frames.js", kDepthFramesJs);
   available_ = true;
 }
 
@@ -35,6 +42,29 @@ std::string ReplayExport::write(const Json& record, const Json& evidence,
   if (!available_ || !evidence.is_object() || !evidence.contains("replay")) return {};
   const Json& replay = evidence["replay"];
   const Json& series = evidence["series"];
+  // Each mesh once per report, named by its content, as the run stores it.
+  const Json meshes =
+      sim::read_replay_meshes(run_dir_ / record.value("evidence_file", ""), evidence);
+  std::map<std::string, std::string> name_of;  // the evidence's id -> the report's file
+  for (const auto& [id, mesh] : meshes.items()) {
+    const std::string text = mesh.dump();
+    const std::string name = sim::mesh_content_hash(text);
+    name_of[id] = name;
+    const std::filesystem::path file = dir_ / "meshes" / (name + ".js");
+    if (std::filesystem::exists(file)) continue;
+    write_text_atomically(file, "(window.GGTWIN_MESHES = window.GGTWIN_MESHES || {})[\"" + name +
+                                    "\"] = " + text + ";\n");
+  }
+  Json bodies = replay["bodies"];
+  for (Json& b : bodies) {
+    const auto it = name_of.find(b.value("mesh", ""));
+    if (it == name_of.end())
+      throw InputError((run_dir_ / record.value("evidence_file", "")).string() + ": body " +
+                       b.value("name", "?") + " has no mesh");
+    b["mesh"] = it->second;
+  }
+  std::set<std::string> mesh_names;  // two ids of old inline evidence may hold one mesh
+  for (const auto& [id, name] : name_of) mesh_names.insert(name);
   Json data = {{"caption", caption},
                {"object", record.value("object", "")},
                {"outcome", record.value("outcome", "")},
@@ -42,8 +72,8 @@ std::string ReplayExport::write(const Json& record, const Json& evidence,
                {"cause_t_s", cause_t_s >= 0 ? Json(cause_t_s) : Json(nullptr)},
                {"frame", frame},
                {"stages", evidence.value("stages", Json::array())},
-               {"bodies", replay["bodies"]},
-               {"meshes", replay["meshes"]},
+               {"bodies", std::move(bodies)},
+               {"meshes", std::move(mesh_names)},
                {"poses", replay["poses"]},
                {"camera", replay["camera"]},
                {"frames", replay.value("frames", Json::array())}};

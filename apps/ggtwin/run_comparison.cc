@@ -23,13 +23,6 @@ std::string sigma_text(const Json& r) {
   return buf;
 }
 
-// What pairs two attempts: the same protocol, object, controller, sigma and attempt.
-std::string pair_key(const Json& r) {
-  return r.value("protocol", "") + "|" + r.value("object_set", "") + "|" + r.value("object", "") +
-         "|" + r.value("controller", "") + "|" + sigma_text(r) + "|" +
-         std::to_string(r.value("attempt", -1));
-}
-
 // The groups an attempt counts in: all, its controller (and sigma, where the runs have
 // several), its controller and object.
 std::vector<std::string> groups_of(const Json& r, bool several_sigmas) {
@@ -87,6 +80,12 @@ Json timing_json(const RunRecords& r) {
 
 }  // namespace
 
+std::string attempt_pair_key(const Json& r) {
+  return r.value("protocol", "") + "|" + r.value("object_set", "") + "|" + r.value("object", "") +
+         "|" + r.value("controller", "") + "|" + sigma_text(r) + "|" +
+         std::to_string(r.value("attempt", -1));
+}
+
 double median_or_nan(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -101,7 +100,7 @@ Json compare_runs(const RunRecords& a, const RunRecords& b) {
   const bool several_sigmas = sigmas.size() > 1;
 
   std::map<std::string, const Json*> b_by_key;
-  for (const Json& t : b.trials) b_by_key.emplace(pair_key(t), &t);
+  for (const Json& t : b.trials) b_by_key.emplace(attempt_pair_key(t), &t);
 
   std::map<std::string, GroupTally> tallies;
   std::vector<std::string> order;  // groups in first-seen order, "all" first
@@ -113,7 +112,7 @@ Json compare_runs(const RunRecords& a, const RunRecords& b) {
   std::vector<double> d_position_mm, d_angle_deg, d_width_mm, d_quality;
   std::int64_t pairs = 0;
   for (const Json& ta : a.trials) {
-    const auto it = b_by_key.find(pair_key(ta));
+    const auto it = b_by_key.find(attempt_pair_key(ta));
     const bool sa = ta.value("success", false);
     for (const std::string& g : groups_of(ta, several_sigmas)) {
       GroupTally& t = group(g);

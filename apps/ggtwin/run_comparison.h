@@ -17,6 +17,10 @@ struct RunRecords {
   std::vector<nlohmann::json> trials;  // its trials.jsonl
 };
 
+// What pairs two attempts: the same protocol, object set, object, controller, sigma
+// and attempt index.
+std::string attempt_pair_key(const nlohmann::json& record);
+
 // The comparison as JSON: {"a": {...}, "b": {...}, "pairs": N, "groups": [...],
 // "outcomes": {A outcome: {B outcome: n}}, "detector": {...}, "timing": {...}}.
 nlohmann::json compare_runs(const RunRecords& a, const RunRecords& b);

@@ -8,6 +8,7 @@
 
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/error.h"
+#include "ggtwin/sim/evidence_meshes.h"
 #include "ggtwin/sim/grasp_summary.h"
 
 namespace ggtwin::cli {
@@ -89,7 +90,11 @@ MergeResult merge_shards(const std::filesystem::path& out,
   int count = 0;
   std::map<int, std::filesystem::path> by_index;
   std::vector<Json> records;
-  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> copies;  // after the checks
+  struct Copy {
+    std::filesystem::path from, to;
+    bool evidence = false;  // with the meshes it names
+  };
+  std::vector<Copy> copies;  // after the checks
   double wall_s = 0.0;
   int threads = 0;
   for (const auto& dir : dirs) {
@@ -122,10 +127,10 @@ MergeResult merge_shards(const std::filesystem::path& out,
                          std::to_string(j) + ", which is not its own");
       ++done;
       for (const Json& r : lines) {
-        for (const char* field : {"frame_file", "evidence_file"})
+        for (const char* field : {"frame_file", "decision_frames_file", "evidence_file"})
           if (r.contains(field) && r[field].is_string())
-            copies.emplace_back(dir / r[field].get<std::string>(),
-                                out / r[field].get<std::string>());
+            copies.push_back({dir / r[field].get<std::string>(), out / r[field].get<std::string>(),
+                              std::string(field) == "evidence_file"});
         records.push_back(r);
       }
     }
@@ -151,7 +156,12 @@ MergeResult merge_shards(const std::filesystem::path& out,
            std::make_pair(b["job"].get<std::int64_t>(), b.value("attempt_in_run", 0));
   });
   std::filesystem::create_directories(out);
-  for (const auto& [from, to] : copies) copy_file_atomically(from, to);
+  for (const Copy& c : copies) {
+    if (c.evidence)
+      sim::copy_evidence_file(c.from, c.to);
+    else
+      copy_file_atomically(c.from, c.to);
+  }
   std::string text;
   MergeResult result;
   result.shards = by_index.size();

@@ -73,4 +73,19 @@ nlohmann::json read_evidence(const std::filesystem::path& dir, const nlohmann::j
   return j;
 }
 
+nlohmann::json read_attempt_frames(const std::filesystem::path& dir, const nlohmann::json& r) {
+  if (r.contains("decision_frames_file") && r["decision_frames_file"].is_string()) {
+    const std::filesystem::path file = dir / r["decision_frames_file"].get<std::string>();
+    std::ifstream in(file);
+    if (!in) return nullptr;
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("frames") || !j["frames"].is_array())
+      throw InputError(file.string() + ": not a decision-frames file");
+    return j["frames"];
+  }
+  const nlohmann::json ev = read_evidence(dir, r);
+  if (ev.is_null() || !ev.contains("replay") || !ev["replay"].contains("frames")) return nullptr;
+  return ev["replay"]["frames"];
+}
+
 }  // namespace ggtwin::cli

@@ -26,6 +26,12 @@ std::optional<ImageGrasp> decision_grasp_px(const nlohmann::json& record);
 // where none was kept; a file that is not evidence is an InputError naming it.
 nlohmann::json read_evidence(const std::filesystem::path& run_dir, const nlohmann::json& record);
 
+// The depth frames the detector was given in the attempt, at most 160 px wide
+// (decision_frames.h): from a real run's "decision_frames_file", else from the twin's
+// evidence; null where neither was kept. A file that is neither is an InputError.
+nlohmann::json read_attempt_frames(const std::filesystem::path& run_dir,
+                                   const nlohmann::json& record);
+
 // "jobJ_K": a record's name in file names and page anchors.
 std::string attempt_key(const nlohmann::json& record);
 

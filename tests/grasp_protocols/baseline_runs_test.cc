@@ -51,6 +51,11 @@ TEST(BaselineRuns, SigmaZeroTakesTheStaticRecordsAndTheyAreWhatTheRunWouldHaveMa
     if (from_baseline && a[i].contains("evidence_file")) {
       const std::string f = a[i]["evidence_file"].get<std::string>();
       EXPECT_EQ(file_text(dir / "plain" / f), file_text(dir / "based" / f)) << f;
+      // With the meshes it names, from the baseline's mesh store.
+      const Json ev = Json::parse(file_text(dir / "based" / f));
+      for (const auto& [hash, file] : ev["replay"]["meshes"].items())
+        EXPECT_TRUE(std::filesystem::exists(dir / "based" / "evidence" / file.get<std::string>()))
+            << hash;
     }
   }
   EXPECT_EQ(taken, 2 * 2 * 2) << based.output;  // 2 blocks x 2 trials x 2 controllers

@@ -1,13 +1,14 @@
 // The 3-D replay `ggtwin report` writes, in a real headless Chromium: the page loads
 // from file:// (three.js copied in, no network), marks itself ready, and at a given time
-// places the fingers and the block where the twin's log says they were (within 1 mm);
-// its 3-D view is not blank.
+// places the fingers and the block where the twin's log says they were (within 1 mm),
+// with every body's mesh loaded from the report's mesh store; its 3-D view is not blank.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <regex>
 
+#include "ggtwin/sim/evidence_meshes.h"
 #include "protocol_test_support.h"
 #include "support/skip_in_ci.h"
 
@@ -62,6 +63,11 @@ TEST(ReplayViewer, ShowsTheAttemptWhereTheLogSaysInARealHeadlessChromium) {
     ADD_FAILURE() << "no body " << name;
     return 0;
   };
+  // The bodies' triangles, from the run's mesh store (each mesh stored once).
+  const Json meshes = sim::read_replay_meshes(run / "evidence" / "job0_0.json", ev);
+  std::size_t triangles = 0;
+  for (const Json& b : replay["bodies"])
+    triangles += meshes[b["mesh"].get<std::string>()]["f"].size() / 3;
   const std::string viewer = (run / "report" / "replay" / "viewer.html").string();
   for (const double t_s : {1.0, 6.0}) {  // on the approach, and in the lift
     const auto r = run_command("chromium" + std::string(kChromiumFlags) + " --dump-dom 'file://" +
@@ -85,6 +91,8 @@ TEST(ReplayViewer, ShowsTheAttemptWhereTheLogSaysInARealHeadlessChromium) {
     // The block's place by the evidence's own column, not the replay's poses.
     EXPECT_LE(distance(probe["object"], ev["series"]["focus_xyz_m"][i]), 0.001) << t_s;
     EXPECT_GE(probe["colours"].get<int>(), 8) << "the 3-D view looks blank";
+    // Every body's mesh came from report/replay/meshes/.
+    EXPECT_EQ(probe["triangles"].get<std::size_t>(), triangles);
     // The open loop looks once, at the start: that frame is shown from then on.
     EXPECT_EQ(probe["frames"].get<std::size_t>(), replay["frames"].size());
     EXPECT_GE(probe["frames"].get<int>(), 1);

@@ -12,39 +12,13 @@
 
 #include "cli_process.h"
 #include "ggtwin/npy.h"
+#include "real_run_support.h"
 #include "test_paths.h"
 
 namespace ggtwin {
 namespace {
 
 using Json = nlohmann::json;
-
-// A table 0.45 m below the camera with a 4 cm x 10 cm block 8 cm tall in the middle.
-std::filesystem::path write_block_frames(const std::string& name) {
-  const auto dir = test::scratch_dir(name);
-  std::vector<float> d(640 * 480, 0.45f);
-  for (int r = 190; r < 290; ++r)
-    for (int c = 300; c < 340; ++c) d[static_cast<std::size_t>(r * 640 + c)] = 0.37f;
-  write_npy(dir / "frame_0.npy", {480, 640}, d.data());
-  return dir;
-}
-
-// The static protocol on the household set's mug, twice, on the SDK plugins.
-std::filesystem::path write_real_scenario(const std::filesystem::path& dir) {
-  const auto file = dir / "real_static.yaml";
-  std::ofstream(file) << "name: real_static\nseed: 1\n"
-                         "protocol:\n  kind: static\n  object_sets: [household]\n"
-                         "  objects: [mug]\n  trials: 2\n  controllers: [open_loop]\n"
-                         "  max_attempt_s: 40\n  lift_hold_s: 0.2\n"
-                         "safety:\n  max_linear_mps: 0.3\n"
-                         "camera:\n  plugin: realsense_camera\n  library: " GGTWIN_FAKE_RS2
-                         "\narm:\n  plugin: kinova_arm\n  library: " GGTWIN_FAKE_KINOVA
-                         "\n  armed: true\n  max_linear_mps: 0.3\n"
-                         "gripper:\n  plugin: kinova_gripper\n  library: " GGTWIN_FAKE_KINOVA
-                         "\ndetector: nearest_surface_detector\n"
-                         "controller:\n  plugin: open_loop\n  pregrasp_height_m: 0.12\n";
-  return file;
-}
 
 std::vector<Json> read_records(const std::filesystem::path& file) {
   std::vector<Json> out;
@@ -58,7 +32,7 @@ class RealGraspRun : public ::testing::Test {
   void SetUp() override {
     // A folder per test: ctest runs them side by side.
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    setenv("FAKE_RS2_DEPTH_DIR", write_block_frames(name + "_frames").c_str(), 1);
+    setenv("FAKE_RS2_DEPTH_DIR", test::write_block_frames(name + "_frames").c_str(), 1);
     // Something between the fingers at the first close, nothing at the second.
     setenv("FAKE_KINOVA_HOLD_UNITS", "3000", 1);
     setenv("FAKE_KINOVA_HOLD_PATTERN", "10", 1);
@@ -77,7 +51,7 @@ class RealGraspRun : public ::testing::Test {
 
 TEST_F(RealGraspRun, WritesTheTwinsRecordsTheOperatorsWordWinsAndCompareAndLabelUseThem) {
   const auto dir = test::scratch_dir("real_grasp_run");
-  const auto scenario = write_real_scenario(dir);
+  const auto scenario = test::write_real_scenario(dir);
   // Enter: the empty gripper may close; mug placed; "dropped" where the gripper holds
   // something, a note; Enter: taken from the fingers; mug placed again; Enter keeps
   // the gripper's "missed"; no note.
@@ -173,7 +147,7 @@ TEST_F(RealGraspRun, WritesTheTwinsRecordsTheOperatorsWordWinsAndCompareAndLabel
 
 TEST_F(RealGraspRun, ARunStoppedWhenTheOperatorsInputEndsResumesWithNoAttemptLostOrRepeated) {
   const auto dir = test::scratch_dir("real_grasp_resume");
-  const auto scenario = write_real_scenario(dir);
+  const auto scenario = test::write_real_scenario(dir);
   const auto out = dir / "out";
   // The first attempt's placement confirmed, then the input ends at "take the mug".
   const auto first = test::run_ggtwin("run " + scenario.string() + " --out " + out.string() +

@@ -9,8 +9,10 @@
 #include <limits>
 #include <numbers>
 
+#include "ggtwin/atomic_file.h"
 #include "ggtwin/sim/bullet_conversions.h"
 #include "ggtwin/sim/contact_scan.h"
+#include "ggtwin/sim/evidence_meshes.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -337,11 +339,19 @@ void AttemptEvidence::sample(const PhysicsWorld& world, const Eigen::Isometry3d&
   ++cycles_;
 }
 
-Json AttemptEvidence::to_json() const {
-  return {{"cycles", cycles_},          {"finger_friction", finger_friction_},
-          {"solver", solver_},          {"objects", objects_},
-          {"stages", stages_},          {"series", columns_},
-          {"replay", replay_.to_json()}};
+void AttemptEvidence::write(const std::filesystem::path& evidence_dir,
+                            const std::string& name) const {
+  const std::vector<AttemptReplay::MeshFile> meshes = replay_.mesh_files();
+  // The meshes first: a reader that finds the evidence finds its meshes.
+  for (const AttemptReplay::MeshFile& m : meshes) store_mesh_once(evidence_dir, m.hash, m.text);
+  const Json evidence = {{"cycles", cycles_},
+                         {"finger_friction", finger_friction_},
+                         {"solver", solver_},
+                         {"objects", objects_},
+                         {"stages", stages_},
+                         {"series", columns_},
+                         {"replay", replay_.to_json(meshes)}};
+  write_text_atomically(evidence_dir / name, evidence.dump() + "\n");
 }
 
 }  // namespace ggtwin::sim

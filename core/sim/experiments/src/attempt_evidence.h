@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -56,7 +57,9 @@ class AttemptEvidence {
   }
   // The lift has begun: slip is measured in the left finger's frame from here.
   void start_lift(const PhysicsWorld& world);
-  [[nodiscard]] nlohmann::json to_json() const;
+  // Writes EVIDENCE_DIR/NAME, and each of the scene's meshes the run's store lacks
+  // (ggtwin/sim/evidence_meshes.h).
+  void write(const std::filesystem::path& evidence_dir, const std::string& name) const;
 
  private:
   struct Series;

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <map>
 
 #include "ggtwin/sim/bullet_conversions.h"
+#include "ggtwin/sim/evidence_meshes.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -36,24 +36,6 @@ Json mesh_json(const RenderMesh& m) {
   return {{"v", std::move(v)}, {"f", std::move(f)}};
 }
 
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-  static const char* const kAlphabet =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t b0 = bytes[i];
-    const std::uint32_t b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0;
-    const std::uint32_t b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0;
-    const std::uint32_t v = (b0 << 16) | (b1 << 8) | b2;
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[v & 63] : '=';
-  }
-  return out;
-}
-
 }  // namespace
 
 AttemptReplay::AttemptReplay(const PhysicsWorld& world, const FingerBodies& fingers) {
@@ -61,14 +43,14 @@ AttemptReplay::AttemptReplay(const PhysicsWorld& world, const FingerBodies& fing
   // collect_render_scene only reads the world (its cache is this constructor's own).
   const std::vector<RenderInstance> scene =
       collect_render_scene(const_cast<PhysicsWorld&>(world), cache, true);
-  std::map<std::uint64_t, std::string> mesh_ids;
+  std::map<std::uint64_t, std::size_t> mesh_index;
   std::map<int, std::string> object_names;
   for (const SimObject& o : world.objects()) object_names[o.id] = o.name;
   int robot_parts = 0;
   for (const RenderInstance& inst : scene) {
     if (inst.body == nullptr || !inst.mesh) continue;
-    auto [it, added] = mesh_ids.emplace(inst.mesh_key, "m" + std::to_string(mesh_ids.size()));
-    if (added) meshes_.emplace_back(it->second, inst.mesh);
+    auto [it, added] = mesh_index.emplace(inst.mesh_key, meshes_.size());
+    if (added) meshes_.push_back(inst.mesh);
     const auto in = [&](const std::vector<const btCollisionObject*>& v) {
       return std::find(v.begin(), v.end(), inst.body) != v.end();
     };
@@ -86,9 +68,9 @@ AttemptReplay::AttemptReplay(const PhysicsWorld& world, const FingerBodies& fing
     } else {
       name = "robot_" + std::to_string(robot_parts++);
     }
-    bodies_json_.push_back({{"name", name}, {"kind", kind}, {"mesh", it->second}});
+    bodies_json_.push_back({{"name", name}, {"kind", kind}});
     const Eigen::Isometry3d T_base_body = to_eigen(inst.body->getWorldTransform());
-    bodies_.push_back({inst.body, T_base_body.inverse() * inst.T_base_mesh});
+    bodies_.push_back({inst.body, T_base_body.inverse() * inst.T_base_mesh, it->second});
   }
 }
 
@@ -103,63 +85,26 @@ void AttemptReplay::sample(const Eigen::Isometry3d& T_base_camera) {
   camera_.push_back(std::move(cam));
 }
 
-void AttemptReplay::frame(double t_s, const DepthFrame& frame, const Detection* detection) {
-  const DepthImage& d = frame.image;
-  if (d.empty()) return;
-  // Only the pixels kept are read: this runs on every frame of every attempt, kept or not.
-  const int step = std::max(1, (d.width + 159) / 160);
-  Frame f;
-  f.t_s = t_s;
-  f.width = d.width / step;
-  f.height = d.height / step;
-  std::vector<float> z(static_cast<std::size_t>(f.width) * f.height);
-  float near_m = std::numeric_limits<float>::infinity(), far_m = 0.0f;
-  for (int r = 0; r < f.height; ++r)
-    for (int c = 0; c < f.width; ++c) {
-      const float v = d.at(r * step, c * step);
-      z[static_cast<std::size_t>(r) * f.width + c] = v;
-      if (DepthImage::valid(v)) {
-        near_m = std::min(near_m, v);
-        far_m = std::max(far_m, v);
-      }
-    }
-  if (!(far_m > 0.0f)) return;
-  f.near_m = near_m;
-  f.far_m = far_m;
-  const float span = std::max(far_m - near_m, 1e-3f);
-  f.depth8.resize(z.size(), 0);
-  for (std::size_t i = 0; i < z.size(); ++i)
-    if (DepthImage::valid(z[i]))
-      f.depth8[i] = static_cast<std::uint8_t>(1 + std::lround(254.0f * (z[i] - near_m) / span));
-  if (detection != nullptr && !detection->image_grasps.empty()) {
-    const ImageGrasp& g = detection->image_grasps.front();
-    f.grasp = {g.u_px / step, g.v_px / step, g.angle_rad, g.width_px / step};
+std::vector<AttemptReplay::MeshFile> AttemptReplay::mesh_files() const {
+  std::vector<MeshFile> out;
+  for (const auto& mesh : meshes_) {
+    std::string text = mesh_json(*mesh).dump();
+    std::string hash = mesh_content_hash(text);
+    out.push_back({std::move(hash), std::move(text)});
   }
-  frames_.push_back(std::move(f));
+  return out;
 }
 
-Json AttemptReplay::to_json() const {
-  Json meshes = Json::object();  // built only for the attempts whose evidence is kept
-  for (const auto& [id, mesh] : meshes_) meshes[id] = mesh_json(*mesh);
-  Json frames = Json::array();
-  for (const Frame& f : frames_) {
-    Json grasp = nullptr;
-    if (f.grasp)
-      grasp = {rounded((*f.grasp)[0], 0.01), rounded((*f.grasp)[1], 0.01),
-               rounded((*f.grasp)[2], 1e-4), rounded((*f.grasp)[3], 0.01)};
-    frames.push_back({{"t_s", rounded(f.t_s, 1e-6)},
-                      {"width", f.width},
-                      {"height", f.height},
-                      {"near_m", rounded(f.near_m, 1e-5)},
-                      {"far_m", rounded(f.far_m, 1e-5)},
-                      {"depth8", base64(f.depth8)},
-                      {"grasp", std::move(grasp)}});
-  }
-  return {{"bodies", bodies_json_},
-          {"meshes", std::move(meshes)},
+Json AttemptReplay::to_json(const std::vector<MeshFile>& meshes) const {
+  Json names = Json::object();
+  for (const MeshFile& m : meshes) names[m.hash] = mesh_file_name(m.hash);
+  Json bodies = bodies_json_;
+  for (std::size_t i = 0; i < bodies_.size(); ++i) bodies[i]["mesh"] = meshes[bodies_[i].mesh].hash;
+  return {{"bodies", std::move(bodies)},
+          {"meshes", std::move(names)},
           {"poses", poses_},
           {"camera", camera_},
-          {"frames", std::move(frames)}};
+          {"frames", frames_.to_json()}};
 }
 
 }  // namespace ggtwin::sim

@@ -4,6 +4,7 @@
 
 #include "ggtwin/atomic_file.h"
 #include "ggtwin/error.h"
+#include "ggtwin/sim/evidence_meshes.h"
 
 namespace ggtwin::sim {
 namespace {
@@ -141,15 +142,20 @@ Json BaselineRuns::adopt(const GraspJob& job, const std::string& scenario_name,
     // job would give (a sharded run takes fewer jobs from its baseline, and must merge equal).
     r["timing"]["taken_from"] = {{"run", run.dir.string()}, {"job", from_job}};
     const std::string stem = "job" + std::to_string(job.index) + "_0";
-    for (const auto& [field, sub, ext] :
-         {std::tuple{"frame_file", "frames", ".npy"}, {"evidence_file", "evidence", ".json"}}) {
+    for (const auto& [field, sub, ext] : {std::tuple{"frame_file", "frames", ".npy"},
+                                          {"decision_frames_file", "frames", ".json"},
+                                          {"evidence_file", "evidence", ".json"}}) {
       if (!r.contains(field)) continue;
       if (out_dir.empty() || (std::string(field) == "evidence_file" && !keep_evidence)) {
         r.erase(field);
         continue;
       }
       const std::string name = std::string(sub) + "/" + stem + ext;
-      copy_file_atomically(run.dir / r[field].get<std::string>(), out_dir / name);
+      const std::filesystem::path from = run.dir / r[field].get<std::string>();
+      if (std::string(field) == "evidence_file")
+        copy_evidence_file(from, out_dir / name);  // with the meshes it names
+      else
+        copy_file_atomically(from, out_dir / name);
       r[field] = name;
     }
     return r;

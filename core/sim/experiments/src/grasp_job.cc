@@ -9,7 +9,6 @@
 
 #include "attempt_evidence.h"
 #include "attempt_record.h"
-#include "ggtwin/atomic_file.h"
 #include "ggtwin/control_loop.h"
 #include "ggtwin/error.h"
 #include "ggtwin/grasp_servo.h"
@@ -393,7 +392,7 @@ AttemptState run_attempt(const JobContext& ctx, const GraspJob& job, Rig& rig, P
   if (evidence && keep_evidence && !ctx.evidence_dir.empty()) {
     const std::string name =
         "job" + std::to_string(job.index) + "_" + std::to_string(attempt_in_job) + ".json";
-    write_text_atomically(ctx.evidence_dir / name, evidence->to_json().dump() + "\n");
+    evidence->write(ctx.evidence_dir, name);
     rec["evidence_file"] = "evidence/" + name;
   }
   rec["timing"] = watch.timing_json(wall0);

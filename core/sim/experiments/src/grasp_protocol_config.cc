@@ -4,18 +4,13 @@
 #include <cstring>
 
 #include "ggtwin/error.h"
+#include "ggtwin/fnv1a.h"
 #include "ggtwin/scenario.h"
 #include "ggtwin/seed_derivation.h"
 #include "ggtwin/sim/object_manifest.h"
 
 namespace ggtwin::sim {
 namespace {
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
 
 std::vector<std::string> names_of(const Params& p, const std::string& key) {
   std::vector<std::string> out;
@@ -193,14 +188,14 @@ std::vector<GraspJob> plan_grasp_jobs(const GraspProtocolConfig& c, std::uint64_
           j.objects = groups[g];
           j.object_label = c.clutter() ? labels[g] : c.objects[groups[g][0]].name;
           j.trial = t;
-          const std::uint64_t key = fnv1a(labels[g]);
+          const std::uint64_t key = fnv1a_64(labels[g]);
           std::uint64_t sigma_bits = 0;
           static_assert(sizeof sigma_bits == sizeof sigma);
           std::memcpy(&sigma_bits, &sigma, sizeof sigma);
           j.placement_seed =
               derive_seed(seed, key ^ static_cast<std::uint64_t>(t) * 0x9E3779B97F4A7C15ULL, 1);
           j.error_seed = derive_seed(j.placement_seed, sigma_bits, 2);
-          j.attempt_seed = derive_seed(j.error_seed, fnv1a(c.controllers[ci].plugin), 3);
+          j.attempt_seed = derive_seed(j.error_seed, fnv1a_64(c.controllers[ci].plugin), 3);
           jobs.push_back(std::move(j));
         }
       }

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "attempt_record.h"
+#include "decision_frames.h"
 #include "ggtwin/control_loop.h"
 #include "ggtwin/error.h"
 #include "ggtwin/safety_limits.h"
@@ -138,6 +139,7 @@ std::vector<Json> run_real_grasp_job(const RealJobContext& ctx, const GraspJob& 
   }
   const double t0 = rig.clock().now_s();
   DecisionWatch watch;
+  DecisionFrames frames;  // every frame the detector was given, for `ggtwin compare --html`
   std::string phase, gave_up;
   Json phases = Json::array();
   Json hints = Json::array();
@@ -153,6 +155,8 @@ std::vector<Json> run_real_grasp_job(const RealJobContext& ctx, const GraspJob& 
     const CycleReport r = loop.cycle();
     ++cycles;
     watch.observe(r);
+    if (r.new_frame && r.frame)
+      frames.add(rig.clock().now_s() - t0, *r.frame, r.detection ? &*r.detection : nullptr);
     min_tool_z = std::min(min_tool_z, rig.arm().T_base_tool().translation().z());
     if (r.command.phase != phase) {
       phase = r.command.phase;
@@ -206,6 +210,8 @@ std::vector<Json> run_real_grasp_job(const RealJobContext& ctx, const GraspJob& 
   watch.add_counts(rec["trace"]);
   if (const std::string f = watch.save_decision_frame(ctx.frames_dir, job.index, 0); !f.empty())
     rec["frame_file"] = f;
+  if (const std::string f = frames.save(ctx.frames_dir, job.index, 0); !f.empty())
+    rec["decision_frames_file"] = f;
   rec["timing"] = watch.timing_json(attempt_wall0);
 
   std::vector<Json> records{std::move(rec)};
