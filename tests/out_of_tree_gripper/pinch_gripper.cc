@@ -76,7 +76,8 @@ class PinchGripper final : public ggtwin::Gripper {
     Eigen::VectorXd q = robot_->positions();
     q[dof] = side_[0]->motor_for(0.5 * spec_.datasheet.stroke_m);
     robot_->set_positions(model.with_mimics(q));
-    target_m_ = spec_.datasheet.stroke_m;
+    target_m_ = opening_m_ = spec_.datasheet.stroke_m;
+    configured_force_n_ = force_n_;
     // The lift test and the FCL checks plan with these: the pads, the tool point and the
     // palm (the hand's links from its root down to the tool link).
     world_->set_robot_hand(robot_name_, {spec_.finger_joints[0], spec_.finger_joints[1],
@@ -95,7 +96,7 @@ class PinchGripper final : public ggtwin::Gripper {
   }
   [[nodiscard]] ggtwin::GripperGeometry geometry() const override {
     ggtwin::GripperGeometry g = spec_.geometry();
-    g.grip_force_n = force_n_;
+    g.grip_force_n = configured_force_n_;  // fixed once configured; commands change force_n_
     return g;
   }
   void command_velocity(double rate_mps) override {
@@ -147,7 +148,8 @@ class PinchGripper final : public ggtwin::Gripper {
   std::array<std::optional<FingerSide>, 2> side_;
   std::optional<ggtwin::sim::PadContacts> pads_;
   std::array<ggtwin::sim::PadReading, 2> touch_{};
-  double force_n_ = 20.0, target_m_ = 0.0, rate_mps_ = 0.0, opening_m_ = 0.0;
+  double configured_force_n_ = 20.0, force_n_ = 20.0, target_m_ = 0.0, rate_mps_ = 0.0,
+         opening_m_ = 0.0;
   bool velocity_mode_ = false;
   int participant_ = 0;
 };

@@ -223,6 +223,7 @@ TEST(GraspCollision, ACylinderPadCollidesAsACylinderNotItsBox) {
   const auto boxes =
       GraspCollisionChecker(cylinder_hand(), cylinder_hand_links()).gripper_boxes(0.06);
   ASSERT_EQ(boxes.size(), 2U);
+  EXPECT_EQ(boxes[0].shape, ggtwin::sim::GripperBox::Shape::cylinder);
   EXPECT_NEAR(boxes[0].size_m.x(), 0.02, 1e-12);  // the bounding box, for drawing
   EXPECT_NEAR(boxes[0].size_m.z(), 0.05, 1e-12);
 }

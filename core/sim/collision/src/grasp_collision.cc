@@ -45,6 +45,7 @@ struct GraspCollisionChecker::Impl {
     Eigen::Isometry3d T_tool_box;
     Eigen::Vector3d size_m;
     std::shared_ptr<fcl::CollisionGeometryd> shape;  // a box, a cylinder or a sphere
+    GripperBox::Shape kind = GripperBox::Shape::box;
     int side = -1;  // 0 left, 1 right finger; -1 fixed to the tool (palm, camera)
     // A pad on its sliding joint moves by the joint's position along axis_tool (the
     // motor's, or m q + offset for a mimic joint); any other finger box (a linkage's)
@@ -201,10 +202,12 @@ GraspCollisionChecker::GraspCollisionChecker(const RobotModel& model, const Grip
           break;
         case RobotShape::Kind::cylinder:
           p.shape = std::make_shared<fcl::Cylinderd>(s.size_m.x(), s.size_m.z());
+          p.kind = GripperBox::Shape::cylinder;
           p.size_m = {2.0 * s.size_m.x(), 2.0 * s.size_m.x(), s.size_m.z()};
           break;
         case RobotShape::Kind::sphere:
           p.shape = std::make_shared<fcl::Sphered>(s.size_m.x());
+          p.kind = GripperBox::Shape::sphere;
           p.size_m = Eigen::Vector3d::Constant(2.0 * s.size_m.x());
           break;
         case RobotShape::Kind::mesh:
@@ -270,6 +273,7 @@ std::vector<GripperBox> GraspCollisionChecker::gripper_boxes(double opening_m) c
     b.part = p.part;
     b.T_tool_box = impl_->place(p, opening_m);
     b.size_m = p.size_m;
+    b.shape = p.kind;
     out.push_back(b);
   }
   return out;

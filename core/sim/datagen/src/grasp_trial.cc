@@ -15,11 +15,23 @@ namespace {
 
 btScalar s(double v) { return static_cast<btScalar>(v); }
 
-std::unique_ptr<btBoxShape> box_shape(const Eigen::Vector3d& size_m) {
-  auto b = std::make_unique<btBoxShape>(
-      btVector3(s(0.5 * size_m.x()), s(0.5 * size_m.y()), s(0.5 * size_m.z())));
-  b->setMargin(s(kObjectMargin_m));
-  return b;
+// The gripper shape as Bullet's: a box, a cylinder along z, or a sphere.
+std::unique_ptr<btConvexInternalShape> part_shape(const GripperBox& b) {
+  const btVector3 half(s(0.5 * b.size_m.x()), s(0.5 * b.size_m.y()), s(0.5 * b.size_m.z()));
+  std::unique_ptr<btConvexInternalShape> shape;
+  switch (b.shape) {
+    case GripperBox::Shape::box:
+      shape = std::make_unique<btBoxShape>(half);
+      break;
+    case GripperBox::Shape::cylinder:
+      shape = std::make_unique<btCylinderShapeZ>(half);
+      break;
+    case GripperBox::Shape::sphere:
+      shape = std::make_unique<btSphereShape>(half.x());
+      break;
+  }
+  shape->setMargin(s(kObjectMargin_m));
+  return shape;
 }
 
 // The gripper's Bullet bodies, removed from the world on destruction (before the world).
@@ -31,7 +43,7 @@ class FloatingGripper {
     palm_shape_ = std::make_unique<btCompoundShape>();
     for (const GripperBox& b : boxes) {
       if (b.part == "finger_left" || b.part == "finger_right") continue;
-      shapes_.push_back(box_shape(b.size_m));
+      shapes_.push_back(part_shape(b));
       palm_shape_->addChildShape(to_bt(b.T_tool_box), shapes_.back().get());
     }
     palm_motion_ = std::make_unique<btDefaultMotionState>(to_bt(T_base_tool));
@@ -45,7 +57,7 @@ class FloatingGripper {
     for (const GripperBox& b : boxes) {
       const int k = b.part == "finger_left" ? 0 : b.part == "finger_right" ? 1 : -1;
       if (k < 0) continue;
-      shapes_.push_back(box_shape(b.size_m));
+      shapes_.push_back(part_shape(b));
       btVector3 inertia(0, 0, 0);
       shapes_.back()->calculateLocalInertia(s(o.finger_mass_kg), inertia);
       finger_motion_[k] = std::make_unique<btDefaultMotionState>(to_bt(T_base_tool * b.T_tool_box));
@@ -94,7 +106,7 @@ class FloatingGripper {
 
  private:
   BulletWorld& world_;
-  std::vector<std::unique_ptr<btBoxShape>> shapes_;
+  std::vector<std::unique_ptr<btConvexInternalShape>> shapes_;
   std::unique_ptr<btCompoundShape> palm_shape_;
   std::unique_ptr<btDefaultMotionState> palm_motion_;
   std::unique_ptr<btRigidBody> palm_;

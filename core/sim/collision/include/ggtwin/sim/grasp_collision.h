@@ -33,11 +33,14 @@ struct GripperLinks {
   std::string camera_link = "camera_optical_frame";  // "" for none
 };
 
-// One box of the gripper in the tool frame.
+// One shape of the gripper in the tool frame: a box, or a cylinder along the shape
+// frame's z or a sphere, each given by its bounding box.
 struct GripperBox {
+  enum class Shape { box, cylinder, sphere };
   std::string part;  // "finger_left", "finger_right", "palm", "camera"
   Eigen::Isometry3d T_tool_box = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // full edges
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // full edges of the (bounding) box
+  Shape shape = Shape::box;
 };
 
 struct GraspCollision {
