@@ -154,6 +154,11 @@ class SimArm final : public ggtwin::Arm {
     } catch (const ggtwin::InputError& e) {
       p.fail("tool_link", e.what());
     }
+    // The wrist senses every contact of the hand it carries: from the mounted hand's
+    // root down (a linkage's fingers hang from its body, not from the tool link), else
+    // from the tool link.
+    sensor_root_ = tool_;
+    if (spec) sensor_root_ = model.link_index(ggtwin::sim::hand_root_link(spec->urdf));
     try {
       camera_ = model.link_index(camera_link);
     } catch (const ggtwin::InputError& e) {
@@ -209,12 +214,13 @@ class SimArm final : public ggtwin::Arm {
   }
 
  private:
-  // The colliders of the tool link and every link beyond it (fingers, camera).
+  // The colliders of the sensor's root link and every link beyond it (the hand's body,
+  // fingers and tool link; the camera where it hangs from them).
   void collect_hand_colliders() {
     const auto& links = robot_->model().links();
     const auto& joints = robot_->model().joints();
     std::vector<bool> distal(links.size(), false);
-    distal[static_cast<std::size_t>(tool_)] = true;
+    distal[static_cast<std::size_t>(sensor_root_)] = true;
     for (std::size_t l = 0; l < links.size(); ++l) {  // parents come first
       const int j = links[l].parent_joint;
       if (j >= 0 &&
@@ -262,6 +268,7 @@ class SimArm final : public ggtwin::Arm {
   int participant_ = 0;
   std::vector<const btCollisionObject*> hand_;
   Eigen::Vector3d tool_force_n_ = Eigen::Vector3d::Zero();
+  int sensor_root_ = 0;  // the link whose subtree the tool force is sensed on
 };
 
 }  // namespace

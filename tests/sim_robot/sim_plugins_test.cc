@@ -90,6 +90,33 @@ TEST(SimArm, FeelsObjectsPushingTheToolBack) {
   EXPECT_LT(arm.tool_force_n()->norm(), 0.05);
 }
 
+// The wrist feels the whole hand: the 2F-85-class fingers hang from the hand's body, not
+// from its tool link, and their tips landing on a slab must push the tool back too.
+TEST(SimArm, FeelsALinkageHandsFingertipsPushingTheToolBack) {
+  SimRig s(Eigen::Vector3d(0.45, 0.0, 0.08), "",
+           std::string("{plugin: sim_gripper, description: ") + GGTWIN_SOURCE_DIR +
+               "/robots/robotiq_2f85/gripper.yaml}");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.45, 0.0, 0.02);
+  s.world().add_object(box(Eigen::Vector3d(0.2, 0.2, 0.04), 2.0), T);  // top at 0.04
+  s.run(0.5);
+  auto& arm = s.rig().arm();
+  ASSERT_TRUE(arm.tool_force_n().has_value());
+  EXPECT_LT(arm.tool_force_n()->norm(), 0.05);
+  ggtwin::Twist down = ggtwin::Twist::zero();
+  down.linear_mps.z() = -0.02;
+  double peak_z = 0.0;
+  for (int i = 0; i < 480 && peak_z < 2.0; ++i) {
+    arm.command_twist(down);
+    s.world().step();
+    peak_z = std::max(peak_z, arm.tool_force_n()->z());
+  }
+  arm.stop();
+  EXPECT_GE(peak_z, 2.0);
+  // Stopped with the tips on the slab: the tool point 10 mm or less above them.
+  EXPECT_GT(arm.T_base_tool().translation().z(), 0.04);
+}
+
 TEST(SimArm, RefusesAWorldWithoutPhysicsNamingTheRole) {
   const ggtwin::Scenario sc = ggtwin::parse_scenario(
       "protocol: {kind: smoke}\nworld: kinematic_world\narm: sim_arm\n", "no_physics.yaml");
