@@ -10,27 +10,15 @@
 
 #include "ggtwin/sim/evidence_meshes.h"
 #include "protocol_test_support.h"
+#include "support/headless_chromium.h"
 #include "support/skip_in_ci.h"
 
 namespace ggtwin::test {
 namespace {
 
 using Json = nlohmann::json;
-
-const char* const kChromiumFlags =
-    " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --use-angle=swiftshader"
-    " --allow-file-access-from-files --virtual-time-budget=10000";
-
-std::string html_unescape(std::string s) {
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"&quot;", "\""},
-                                 {"&lt;", "<"},
-                                 {"&gt;", ">"},
-                                 {"&amp;", "&"}}) {
-    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + 1))
-      s.replace(at, from.size(), to);
-  }
-  return s;
-}
+using ggtwin_test::html_unescape;
+using ggtwin_test::kChromiumFlags;
 
 double distance(const Json& a, const Json& b) {
   double d2 = 0;

@@ -12,6 +12,7 @@
 
 #include "cli_process.h"
 #include "real_run_support.h"
+#include "support/headless_chromium.h"
 #include "support/skip_in_ci.h"
 #include "test_paths.h"
 
@@ -19,10 +20,8 @@ namespace ggtwin {
 namespace {
 
 using Json = nlohmann::json;
-
-const char* const kChromiumFlags =
-    " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --use-angle=swiftshader"
-    " --allow-file-access-from-files --virtual-time-budget=10000";
+using ggtwin_test::html_unescape;
+using ggtwin_test::kChromiumFlags;
 
 Json read_json(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -34,17 +33,6 @@ Json first_record(const std::filesystem::path& run) {
   std::string line;
   std::getline(in, line);
   return Json::parse(line);
-}
-
-std::string html_unescape(std::string s) {
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"&quot;", "\""},
-                                 {"&lt;", "<"},
-                                 {"&gt;", ">"},
-                                 {"&amp;", "&"}}) {
-    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + 1))
-      s.replace(at, from.size(), to);
-  }
-  return s;
 }
 
 // Where the pair view draws a frame's grasp centre: the frame scaled to fit 480 x 360.

@@ -62,6 +62,21 @@ TEST(SimArm, SpeedIsClippedToTheLimit) {
   EXPECT_LT(moved.head<2>().norm(), 0.005);
 }
 
+// Descends at 20 mm/s for at most max_steps physics steps, until the tool is pushed up
+// with force_n; returns the largest upward tool force seen.
+double descend_until_pushed_back(SimRig& s, double force_n, int max_steps) {
+  auto& arm = s.rig().arm();
+  ggtwin::Twist down = ggtwin::Twist::zero();
+  down.linear_mps.z() = -0.02;
+  double peak_z = 0.0;
+  for (int i = 0; i < max_steps && peak_z < force_n; ++i) {
+    arm.command_twist(down);
+    s.world().step();
+    peak_z = std::max(peak_z, arm.tool_force_n()->z());
+  }
+  return peak_z;
+}
+
 // The tool wrench: nothing in free air; pressing the fingertips onto a box on the table
 // pushes the tool up by about the force it takes, and lifting clear ends it.
 TEST(SimArm, FeelsObjectsPushingTheToolBack) {
@@ -74,15 +89,7 @@ TEST(SimArm, FeelsObjectsPushingTheToolBack) {
   auto& arm = s.rig().arm();
   ASSERT_TRUE(arm.tool_force_n().has_value());
   EXPECT_LT(arm.tool_force_n()->norm(), 0.05);
-  ggtwin::Twist down = ggtwin::Twist::zero();
-  down.linear_mps.z() = -0.02;
-  double peak_z = 0.0;
-  for (int i = 0; i < 240 && peak_z < 2.0; ++i) {  // until it pushes back with 2 N
-    arm.command_twist(down);
-    s.world().step();
-    peak_z = std::max(peak_z, arm.tool_force_n()->z());
-  }
-  EXPECT_GE(peak_z, 2.0);
+  EXPECT_GE(descend_until_pushed_back(s, 2.0, 240), 2.0);
   EXPECT_GT(arm.T_base_tool().translation().z(), 0.035);  // stopped on the box (top 0.04)
   arm.stop();
   s.move_to_z(0.10, 0.05);
@@ -103,17 +110,9 @@ TEST(SimArm, FeelsALinkageHandsFingertipsPushingTheToolBack) {
   auto& arm = s.rig().arm();
   ASSERT_TRUE(arm.tool_force_n().has_value());
   EXPECT_LT(arm.tool_force_n()->norm(), 0.05);
-  ggtwin::Twist down = ggtwin::Twist::zero();
-  down.linear_mps.z() = -0.02;
-  double peak_z = 0.0;
-  for (int i = 0; i < 480 && peak_z < 2.0; ++i) {
-    arm.command_twist(down);
-    s.world().step();
-    peak_z = std::max(peak_z, arm.tool_force_n()->z());
-  }
+  EXPECT_GE(descend_until_pushed_back(s, 2.0, 480), 2.0);
   arm.stop();
-  EXPECT_GE(peak_z, 2.0);
-  // Stopped with the tips on the slab: the tool point 10 mm or less above them.
+  // Stopped by the fingertips on the slab, the tool point still above its top.
   EXPECT_GT(arm.T_base_tool().translation().z(), 0.04);
 }
 
